@@ -1,0 +1,51 @@
+# jumplab: every command sets itself up on a fresh clone.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+
+export MPLBACKEND := Agg
+export VTK_DEFAULT_OPENGL_WINDOW := vtkEGLRenderWindow
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+.PHONY: setup test unit notebooks lab figures bench lint clean strip
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml constraints.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet -c constraints.txt -e ".[3d,lab,test,bench]"
+	$(PY) -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (jumplab)" >/dev/null
+	touch $(STAMP)
+
+## make test: unit tests, doctests and every notebook under nbval
+test: unit notebooks
+
+unit: $(STAMP)
+	JUMPLAB_QUICK=1 $(PY) -m pytest -n $(JOBS) --dist loadscope tests jumplab
+
+notebooks: $(STAMP)
+	JUMPLAB_QUICK=1 $(PY) -m pytest -p no:doctest -o addopts= -o filterwarnings= \
+	  -n $(JOBS) --dist loadscope --nbval-lax --nbval-current-env notebooks
+
+## make lab: the same set-up, then JupyterLab on notebooks/
+lab: $(STAMP)
+	$(VENV)/bin/jupyter lab notebooks/
+
+## make figures: regenerate every figure in figures/
+figures: $(STAMP)
+	$(PY) -m jumplab figures --out figures
+
+## make bench: print the benchmark tables
+bench: $(STAMP)
+	$(PY) -m benchmarks
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check jumplab tests benchmarks
+
+strip: $(STAMP)
+	$(PY) tools/strip_notebooks.py notebooks/*.ipynb
+
+clean:
+	rm -rf $(VENV) .pytest_cache build *.egg-info

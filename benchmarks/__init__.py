@@ -1,0 +1,1 @@
+"""Benchmarks for jumplab: ``python -m benchmarks [NAME ...]`` prints one table per module."""

@@ -17,6 +17,7 @@ False
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -168,7 +169,8 @@ class Motion:
     def _check(self, name: str, shape: tuple[int, ...], symbols: tuple[str, ...]) -> None:
         value = np.asarray(getattr(self, name), dtype=float)
         if value.shape != shape:
-            spelled = ", ".join(f"{s}={v}" if s != str(v) else s for s, v in zip(symbols, shape))
+            pairs = zip(symbols, shape, strict=True)
+            spelled = ", ".join(f"{s}={v}" if s != str(v) else s for s, v in pairs)
             raise JumpLabError(
                 f"Motion field {name!r} must have shape {shape} ({spelled}), got {value.shape}"
             )
@@ -290,6 +292,13 @@ class Motion:
         """2 or 3."""
         return int(self.rig.dim)
 
+    @functools.cached_property
+    def tips(self) -> np.ndarray:
+        """World position of every joint's limb tip, shape (n, n_joints, dim) (by FK; the joint
+        itself where the rig gives no tip)."""
+        kin = self.rig.fk(self.angles, self.root_position, self.root_rotation)
+        return np.asarray(getattr(kin, "tips", kin.positions), dtype=float)
+
     @property
     def duration(self) -> float:
         """Time from the first to the last frame, seconds."""
@@ -328,28 +337,30 @@ class Motion:
             raise JumpLabError(f"frame index {i} is outside the motion's {n} frames")
         return ii % n
 
-    def support_polygon(self, i: int, method: str = "hull") -> np.ndarray:
+    def support_polygon(self, i: int, method: str = "hull", tol: float = 0.02) -> np.ndarray:
         """The support polygon of frame ``i`` in world coordinates.
 
-        The vertices come from :func:`jumplab.balance.support_polygon` on the frame's contact
-        points and are lifted back to world space at the contacts' mean ground height.
+        The contacts within ``tol`` metres of the frame's lowest contact count as touching the
+        ground; :func:`jumplab.balance.support_polygon` gives their polygon, lifted back to
+        world space at those contacts' mean height.
 
         Returns
         -------
         ndarray, shape (k, dim)
-            2D: the two ends of the supporting segment; 3D: polygon vertices in order.
+            2D: the two ends of the supporting segment; 3D: polygon vertices in order
+            (counter-clockwise seen from above, no repeats).
         """
         from . import balance
 
         pts = self.contact_points[self._frame(i)]
         if pts.shape[0] == 0:
             raise JumpLabError("the rig has no contact points, so there is no support polygon")
-        poly = np.asarray(balance.support_polygon(pts, method=method), dtype=float)
-        height = float(pts[:, 1].mean())
-        if poly.ndim == 1:
-            poly = poly[:, None]
-        if poly.shape[-1] == self.dim:
-            return poly
+        low = pts[:, 1] <= pts[:, 1].min() + tol
+        poly = np.asarray(balance.support_polygon(pts, method=method, mask=low), dtype=float)
+        keep = np.ones(len(poly), dtype=bool)
+        keep[1:] = np.any(np.abs(np.diff(poly, axis=0)) > 1e-12, axis=1)
+        poly = poly[keep]
+        height = float(pts[low, 1].mean())
         if self.dim == 2:
             return np.stack([poly[:, 0], np.full(poly.shape[0], height)], axis=-1)
         return np.stack([poly[:, 0], np.full(poly.shape[0], height), poly[:, 1]], axis=-1)
@@ -406,6 +417,12 @@ class Motion:
             on_ground=self.on_ground[nearest],
             muscle_forces=lerp(self.muscle_forces),
         )
+
+    def __repr__(self) -> str:
+        counts = ", ".join(f"{s.value}={len(self.stage_frames(s))}" for s in Stage
+                           if s in self.stages)
+        return (f"Motion({self.n_frames} frames at {self.fps:g} fps, {self.duration:.3f} s, "
+                f"dim={self.dim}, {counts})")
 
     def replace(self, **changes: Any) -> Motion:
         """A copy with some fields replaced (validated again)."""

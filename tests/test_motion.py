@@ -189,3 +189,28 @@ def test_from_angles_checks_shapes():
     with pytest.raises(JumpLabError, match="angles"):
         Motion.from_angles(rig, [0.0, 0.1], [Stage.WINDUP] * 2, np.zeros((2, 4)),
                            np.zeros((2, 2)), np.zeros(2))
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_support_polygon_of_a_standing_humanoid(dim):
+    import jumplab as jl
+
+    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
+    pose = rig.rest_pose()
+    m = Motion.from_angles(rig, [0.0, 1 / 60], [Stage.WINDUP] * 2,
+                           np.stack([pose.angles] * 2), np.stack([pose.root_position] * 2),
+                           np.stack([pose.root_rotation] * 2))
+    poly = m.support_polygon(0)
+    cp = m.contact_points[0]
+    assert poly.shape[1] == dim
+    assert_allclose(poly[:, 1], cp[:, 1].min(), atol=0.02)
+    if dim == 2:
+        assert poly.shape == (2, 2)
+        assert_allclose(sorted(poly[:, 0]), [cp[:, 0].min(), cp[:, 0].max()])
+    else:
+        assert len(poly) == 4  # the hull of both feet side by side: their outer corners
+        area = 0.5 * abs(np.dot(poly[:, 0], np.roll(poly[:, 2], 1))
+                         - np.dot(poly[:, 2], np.roll(poly[:, 0], 1)))
+        assert area > 0.01
+    with pytest.raises(JumpLabError, match="outside"):
+        m.support_polygon(5)

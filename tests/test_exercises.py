@@ -1,0 +1,151 @@
+"""Every exercise checker, with a right and a wrong answer (and the unanswered case)."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from jumplab.errors import JumpLabError
+from jumplab.exercises import EXERCISES, CheckResult, check, exercise, for_notebook
+from jumplab.stages import Stage
+
+G = 9.81
+
+
+def _jump(landing, target, stages=()):
+    landing, target = np.asarray(landing, float), np.asarray(target, float)
+    return SimpleNamespace(landing=landing, target=target,
+                           landing_error=float(np.linalg.norm(landing - target)),
+                           motion=SimpleNamespace(stages=tuple(stages), fps=60))
+
+
+JUMP_T = _jump([1.03, 0.0], [1.0, 0.0],
+               [Stage.WINDUP] * 10 + [Stage.THRUST] * 5 + [Stage.IN_AIR] * 27
+               + [Stage.LANDING] * 8)
+JUMP_E = _jump([0.99, 0.0], [1.0, 0.0])
+ERR = SimpleNamespace(max_speed=3.6)
+
+DELTA = 2 * 0.12 - 2 * 0.12 * np.cos(np.pi / 4)   # compression of the 02/03 muscle
+V07 = np.array([2.4, 2.4525])
+E07 = 0.5 * 70 * (V07 @ V07) + 70 * G * 0.25
+
+# key -> (context, right answer computed by hand here, a wrong answer)
+CASES = {
+    "00.1": ({}, "in-air", "thrust"),
+    "00.2": ({}, (2 / G) ** 0.5, 0.5),
+    "02.1": ({}, 0.24 * np.cos(np.pi / 4), 0.24),
+    "02.2": ({}, 4000 * DELTA**2, 8000 * DELTA**2),
+    "02.3": ({}, (G * 1.5) ** 0.5, (2 * G * 1.5) ** 0.5),
+    "03.1": ({}, 8000 * DELTA * 0.12 * np.sin(np.pi / 4), 8000 * DELTA * 0.12),
+    "03.2": ({}, 40 / (3.26 * 0.1849), 40 / 3.26),
+    "03.3": ({}, 60.0, 30.0),
+    "04.1": ({}, [2.4, 2.4525], [2.4, -2.4525]),
+    "04.2": ({}, (2 * 5**0.5 / 2 / G) ** 0.5, (2 / G) ** 0.5),
+    "04.3": ({}, 12.25 / G, 12.25 / (2 * G)),
+    "04.4": ({}, (G * (5**0.5 / 2 + 0.5)) ** 0.5, 3.0),
+    "05.1": ({}, np.degrees(np.arccos((0.49 - 2 * 0.1849) / (2 * 0.1849))), 109.0),
+    "05.2": ({}, 0.17, 0.23),
+    "05.3": ({}, 3.0, 0.05 / 60),
+    "05.4": ({}, 0.075, 0.15),
+    "06.1": ({}, [1.9 / 0.3, 2.45 / 0.3], [8.0, 2.45 / 0.3]),
+    "06.2": ({"jump": JUMP_T}, 0.03, 0.3),
+    "07.1": ({}, 35 * (V07 @ V07), 70 * (V07 @ V07)),
+    "07.2": ({}, E07, 35 * (V07 @ V07)),
+    "07.3": ({}, E07 / 0.0049, 2 * E07 / 0.0049),
+    "08.1": ({"torque": JUMP_T, "energy": JUMP_E}, "energy", "torque"),
+    "08.2": ({"torque": JUMP_T, "energy": JUMP_E}, 3.0, 1 / 3),
+    "09.1": ({"err": ERR}, 3.6**2 / G, 3.6**2 / (2 * G)),
+    "09.2": ({}, 0.175, 5.7),
+    "10.1": ({}, "trails", "ghosts"),
+    "10.2": ({}, "ghosts", "strip"),
+    "10.3": ({"jump": JUMP_T}, 27, 30),
+    "11.1": ({}, (G) ** 0.5, (G / 2) ** 0.5),
+    "11.2": ({}, 2 * (1 / G) ** 0.5, (1 / G) ** 0.5),
+    "11.3": ({}, (0.8 / (G * 0.25)) ** 0.5, 0.3),
+    "11.4": ({}, 1 / 60, 60.0),
+}
+
+
+def test_every_exercise_has_a_case():
+    assert set(CASES) == set(EXERCISES)
+
+
+@pytest.mark.parametrize("key", sorted(EXERCISES))
+def test_right_answer_passes(key):
+    context, right, _ = CASES[key]
+    result = check(key, right, **context)
+    assert isinstance(result, CheckResult)
+    assert result.correct, result.message
+    assert result.status == "correct" and bool(result)
+
+
+@pytest.mark.parametrize("key", sorted(EXERCISES))
+def test_wrong_answer_fails_with_a_hint(key):
+    context, _, wrong = CASES[key]
+    result = check(key, wrong, **context)
+    assert not result.correct
+    assert result.status == "wrong"
+    assert result.message.startswith("Not yet:") and len(result.message) > 20
+
+
+@pytest.mark.parametrize("key", sorted(EXERCISES))
+def test_unanswered_reports_and_does_not_raise(key):
+    for blank in (..., None):
+        result = check(key, blank)  # no context needed before an answer exists
+        assert result.status == "not answered" and not result.answered
+        assert "not answered yet" in result.message
+
+
+@pytest.mark.parametrize("key", sorted(EXERCISES))
+def test_solution_is_right(key):
+    context, right, _ = CASES[key]
+    ex = exercise(key)
+    sol = ex.solution(**context)
+    assert check(key, sol, **context).correct
+    if ex.kind != "choice":
+        assert np.allclose(np.asarray(sol, float), np.asarray(right, float), rtol=1e-3)
+
+
+def test_known_mistakes_get_their_own_hint():
+    assert "seed's τ = r F" in check("03.1", 8000 * DELTA * 0.12).message
+    assert "vertical reach" in check("04.3", 12.25 / (2 * G)).message
+    assert "sign of g" in check("04.1", [2.4, -2.4525]).message
+    assert "seed's budget" in check("07.2", 35 * (V07 @ V07)).message
+
+
+def test_unit_mistakes_are_recognised():
+    assert "radians" in check("03.3", np.radians(60.0)).message
+    assert "centimetres" in check("04.3", 100 * 12.25 / G).message
+
+
+def test_badly_shaped_answers_are_wrong_not_errors():
+    assert "shape" in check("04.1", 2.4).message
+    assert "shape" in check("02.1", [0.1, 0.2]).message
+    assert not check("02.1", "a lot").correct
+    assert not check("02.1", float("nan")).correct
+    assert "not one of the options" in check("00.1", "flying").message
+
+
+def test_choice_accepts_stages_and_aliases():
+    assert check("00.1", Stage.IN_AIR).correct
+    assert check("00.1", "In air").correct
+    assert check("10.1", "Trail").correct
+
+
+def test_missing_context_and_unknown_keys_raise():
+    with pytest.raises(JumpLabError, match="needs jump"):
+        check("06.2", 0.03)
+    with pytest.raises(JumpLabError, match="no exercise"):
+        check("99.9", 1.0)
+
+
+def test_each_notebook_has_at_least_two_exercises():
+    for number in (0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11):
+        assert len(for_notebook(number)) >= 2, number
+
+
+def test_results_render_as_html():
+    html = check("02.1", 0.1).__repr__() + check("02.1", 0.1)._repr_html_()
+    assert "Exercise 02.1" in html

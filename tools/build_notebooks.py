@@ -1,0 +1,2123 @@
+"""Write the workbook's numbered notebooks and their solution notebooks.
+
+Usage: ``python tools/build_notebooks.py [NN ...]`` (all notebooks when no number is given).
+
+Each notebook is described here as a list of Markdown and code cells, so the notebooks can be
+regenerated and reviewed as Python. Notebooks are written with their outputs stripped (nbval
+executes them afresh). A student notebook leaves every exercise answer as ``...``, which the
+self-check reports as "not answered yet"; its solutions notebook in ``notebooks/solutions/``
+fills in the answers and asserts that the checks pass. ``01-skeleton.ipynb`` is written by
+hand and is not touched here.
+"""
+
+# ruff: noqa: E501  (notebook cell sources below keep their natural line length)
+from __future__ import annotations
+
+import sys
+import textwrap
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from jumplab.exercises import exercise as _exercise  # noqa: E402
+
+NOTEBOOKS_DIR = ROOT / "notebooks"
+SOLUTIONS_DIR = NOTEBOOKS_DIR / "solutions"
+
+#: number -> (file stem, title); the order of the workbook.
+ORDER: dict[int, tuple[str, str]] = {
+    0: ("00-start-here", "Start here: a jump in five stages"),
+    1: ("01-skeleton", "The skeleton"),
+    2: ("02-muscles-as-springs", "Muscles as springs"),
+    3: ("03-torque-and-motion", "Torque and motion"),
+    4: ("04-path-estimation", "Path estimation"),
+    5: ("05-windup", "The windup: IK, balance, sampling and PD control"),
+    6: ("06-torque-jump", "The torque-based jump"),
+    7: ("07-energy-jump", "The energy-based jump"),
+    8: ("08-torque-vs-energy", "Torque against energy"),
+    9: ("09-limitations", "Limitations, shown"),
+    10: ("10-visualisation", "Seeing the jump: every visualisation"),
+    11: ("11-beyond-the-seed", "Beyond the seed: apex height, obstacles and BVH"),
+}
+
+SETUP = """\
+%matplotlib inline
+import numpy as np
+import matplotlib.pyplot as plt
+from IPython.display import display, Markdown
+
+import jumplab as jl
+from jumplab import equations as eq
+from jumplab.config import quick, scaled
+from jumplab.exercises import check
+from jumplab.widgets.derivation import derivation, equation_table
+"""
+
+
+def md(text: str) -> tuple[str, str]:
+    return ("markdown", textwrap.dedent(text).strip("\n"))
+
+
+def code(src: str) -> tuple[str, str]:
+    return ("code", textwrap.dedent(src).strip("\n"))
+
+
+@dataclass
+class Ex:
+    """An exercise's cells: the student's blank answer and the instructor's solution.
+
+    ``context`` is code the solution notebook needs before the answer (objects the exercise
+    checks against, already built in the student notebook).
+    """
+
+    key: str
+    solution: str
+    context: str = ""
+    check_args: str = ""
+    lead: str = ""
+
+    @property
+    def var(self) -> str:
+        return "answer_" + self.key.replace(".", "_")
+
+    def prompt(self) -> tuple[str, str]:
+        e = _exercise(self.key)
+        unit = f" *(answer in {e.unit})*" if e.unit and e.unit != "-" else ""
+        lead = f"{self.lead}\n\n" if self.lead else ""
+        return md(f"### Exercise {e.key}: {e.title}\n\n{lead}{e.prompt}{unit}")
+
+    def student(self) -> list[tuple[str, str]]:
+        args = f", {self.check_args}" if self.check_args else ""
+        return [self.prompt(), code(f"""
+            {self.var} = ...  # your answer here
+            check("{self.key}", {self.var}{args})
+            """)]
+
+    def solved(self) -> list[tuple[str, str]]:
+        args = f", {self.check_args}" if self.check_args else ""
+        sol = textwrap.dedent(self.solution).strip("\n")
+        cells = [self.prompt()]
+        if self.context:
+            cells.append(code(self.context))
+        cells.append(code(f"""{sol}
+result = check("{self.key}", {self.var}{args})
+assert result.correct, result
+result"""))
+        return cells
+
+
+@dataclass
+class Book:
+    number: int
+    objectives: list[str]
+    cells: list = field(default_factory=list)
+    summary: list[str] = field(default_factory=list)
+    next_steps: list[str] = field(default_factory=list)
+    solution_setup: str = ""
+
+    @property
+    def stem(self) -> str:
+        return ORDER[self.number][0]
+
+    @property
+    def title(self) -> str:
+        return ORDER[self.number][1]
+
+    def _links(self, prefix: str = "") -> str:
+        parts = []
+        if self.number - 1 in ORDER:
+            s, t = ORDER[self.number - 1]
+            parts.append(f"← previous: [{self.number - 1:02d} {t}]({prefix}{s}.ipynb)")
+        if self.number + 1 in ORDER:
+            s, t = ORDER[self.number + 1]
+            parts.append(f"next: [{self.number + 1:02d} {t}]({prefix}{s}.ipynb) →")
+        return " · ".join(parts)
+
+    def header(self) -> tuple[str, str]:
+        obj = "\n".join(f"- {o}" for o in self.objectives)
+        return md(f"# {self.number:02d} · {self.title}\n\n{self._links()}\n\n"
+                  f"**In this notebook you will**\n\n{obj}\n\n"
+                  "Sliders update their plots when released. Exercises end with a self-check: "
+                  "replace the `...` with your answer and run the cell. Under "
+                  "`JUMPLAB_QUICK=1` (the tests) sample counts and grids are smaller.")
+
+    def footer(self) -> tuple[str, str]:
+        summ = "\n".join(f"- {s}" for s in self.summary)
+        nxt = "\n".join(f"- {s}" for s in self.next_steps)
+        return md(f"## Summary\n\n{summ}\n\n## What to try next\n\n{nxt}\n\n{self._links()}")
+
+    def student_cells(self) -> list[tuple[str, str]]:
+        out = [self.header(), code(SETUP)]
+        for c in self.cells:
+            out.extend(c.student() if isinstance(c, Ex) else [c])
+        out.append(self.footer())
+        return out
+
+    def solution_cells(self) -> list[tuple[str, str]]:
+        out = [md(f"# {self.number:02d} · {self.title}: solutions\n\nFor instructors: the "
+                  f"exercises of [{self.stem}](../{self.stem}.ipynb) answered, each "
+                  "asserted against its self-check."), code(SETUP)]
+        if self.solution_setup:
+            out.append(code(self.solution_setup))
+        for c in self.cells:
+            if isinstance(c, Ex):
+                out.extend(c.solved())
+        return out
+
+
+def _write(cells: list[tuple[str, str]], path: Path) -> None:
+    nb = new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (jumplab)",
+                                 "language": "python"}
+    nb.metadata["language_info"] = {"name": "python"}
+    for kind, src in cells:
+        nb.cells.append(new_markdown_cell(src) if kind == "markdown" else new_code_cell(src))
+    for i, cell in enumerate(nb.cells):
+        cell["id"] = f"c{i:03d}"
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.validate(nb)
+    nbformat.write(nb, str(path))
+
+
+BOOKS: dict[int, Callable[[], Book]] = {}
+
+
+def book(number: int):
+    def wrap(fn: Callable[[], Book]) -> Callable[[], Book]:
+        BOOKS[number] = fn
+        return fn
+
+    return wrap
+
+
+# ==========================================================================================
+# 02 muscles as springs
+# ==========================================================================================
+@book(2)
+def _nb02() -> Book:
+    b = Book(2, objectives=[
+        "model a muscle as a linear spring, F = -k s (Hooke's law), spanning three joints",
+        "derive the spring length from the law of sines, see the seed's form "
+        "s = r sin(π-θ)/sin(θ/2) fail (0/0) for a straight limb, and use its fix 2r cos(θ/2)",
+        "plot length, compression, force and energy against the joint angle with sliders",
+        "choose the stiffness k: why the seed's two calibration ranges are one takeoff speed, "
+        "and how the character compares with people",
+    ])
+    b.cells += [
+        md("""
+        ## 1. Hooke's law
+
+        The seed models each muscle as a linear spring, $F = -k s$. We write the displacement
+        from rest as $\\Delta$ and derive the force from the spring's energy. Each equation of
+        the workbook lives in `jumplab.equations` with its sympy derivation, its LaTeX and a
+        vectorised numpy call; `derivation(...)` shows the steps and evaluates an example.
+        """),
+        code("derivation(eq.hooke_force, k=8000.0, displacement=0.05)"),
+        md("""
+        ## 2. The three-joint muscle and its length
+
+        A muscle spans three joints a-b-c: it crosses the centre joint b (the knee) and is
+        anchored on the two limbs at distance r from b. The anchors and b form an isosceles
+        triangle with legs r and apex angle π - θ, where θ is the flexion angle (0 for a
+        straight limb). The law of sines gives the seed's formula; sympy shows it is 0/0 at
+        θ = 0 and simplifies it:
+        """),
+        code("derivation(eq.seed_spring_length)"),
+        md("""
+        The seed's form is mathematically the same as $2r\\cos(\\theta/2)$ everywhere except at
+        θ = 0, where it is undefined (sympy's `nan` above). Evaluated literally in floating point
+        it is not even NaN: π is rounded, so sin(π) is 1.2e-16 instead of 0 and the straight
+        limb (the standing pose!) gets an infinite spring; near straight the same rounding
+        spoils the digits. The package only ever evaluates the simplified form.
+        """),
+        code("""
+        r = 0.12
+        theta = np.array([0.0, 1e-12, 1e-8, 1e-4, 0.5, 1.0])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            literal = r * np.sin(np.pi - theta) / np.sin(theta / 2)   # the seed's form, as written
+        fixed = eq.spring_length(r, theta)
+        for t, a, f in zip(theta, literal, fixed):
+            print(f"theta = {t:8.1e} rad   seed's form = {a:.12f}   2r cos(theta/2) = {f:.12f}")
+        """),
+        code("""
+        assert not np.isfinite(literal[0]), "the seed's form is 0/0 at a straight limb"
+        assert np.isfinite(fixed).all() and np.isclose(fixed[0], 2 * r)
+        assert abs(literal[1] - fixed[1]) / fixed[1] > 1e-6   # rounding near θ = 0
+        # the numeric call agrees with sympy's expression at random angles away from 0
+        rng = np.random.default_rng(0)
+        th = rng.uniform(0.01, 3.0, 50)
+        assert np.allclose(eq.spring_length(r, th), eq.seed_spring_length.lambdified(r, th))
+        """),
+        code("""
+        th = np.logspace(-14, 0, 200)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            lit = r * np.sin(np.pi - th) / np.sin(th / 2)
+        fig, ax = plt.subplots(figsize=(6, 3))
+        ax.loglog(th, np.abs(lit - eq.spring_length(r, th)) / (2 * r) + 1e-18)
+        ax.set_xlabel("flexion θ (rad)")
+        ax.set_ylabel("relative error of the seed's form")
+        ax.set_title("the seed's form loses accuracy as the limb straightens")
+        plt.show()
+        """),
+        md("""
+        With unequal anchors r1 ≠ r2 the triangle is no longer isosceles; the law of cosines
+        gives the general length (sympy needs 0 ≤ θ ≤ π to simplify it back to the isosceles
+        form). The rest length is the straight limb's, and the compression Δ = s_rest - s grows
+        as the joint bends:
+        """),
+        code("derivation(eq.spring_length_general, r1=0.3, r2=0.4, theta=np.pi / 2)"),
+        code("derivation(eq.compression, s_rest=0.24, s=float(eq.spring_length(0.12, np.pi / 2)))"),
+        code("derivation(eq.elastic_energy, k=8000.0, displacement=0.0703)"),
+        md("""
+        **The patella.** A straight-line spring between the anchors gets *shorter* as the knee
+        bends, so to push the knee straight it must push, like a compressed spring. A real knee
+        extensor (the quadriceps) pulls, and it can only extend the knee because its tendon
+        wraps over the kneecap (patella). The seed's model has no patella; notebook 09 comes
+        back to it.
+
+        ## 3. Length, compression, force and energy against the angle
+
+        Move θ, r and k. The left panel draws the muscle; the spring (red) is the chord
+        between the anchors and the dotted line its moment arm (notebook 03).
+        """),
+        code("""
+        from jumplab.widgets.muscles import spring_panel, muscle_geometry
+        spring = spring_panel(theta_deg=60.0, r=0.12, k=8000.0)
+        spring
+        """),
+        code("""
+        before = spring.result["energy"]
+        spring.set(theta=90.0)
+        assert spring.result["energy"] > before          # bending further stores more energy
+        assert np.isclose(spring.result["length"], 2 * 0.12 * np.cos(np.pi / 4))
+        spring.set(theta=0.0)
+        assert spring.result["seed_undefined"] and spring.result["compression"] == 0.0
+        spring.set(theta=60.0)
+        """),
+    ]
+    b.cells += [
+        Ex("02.1", "answer_02_1 = float(eq.spring_length(0.12, np.radians(90)))"),
+        Ex("02.2", """
+            s = eq.spring_length(0.12, np.radians(90))
+            answer_02_2 = float(eq.elastic_energy(8000.0, eq.compression(0.24, s)))
+            """),
+    ]
+    b.cells += [
+        md("""
+        ## 4. The character's muscles
+
+        The default rig (`jl.humanoid_2d()`, 1.75 m and 70 kg from Winter's tables) has one
+        muscle across each hip, knee and ankle. `jl.muscles` evaluates all of them at once over
+        a batch of poses; here the knee is bent from straight to 120° with the other joints
+        straight.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        rows = ["| muscle | joints a-b-c | r1 (m) | r2 (m) | k (N/m) | rest length (m) |",
+                "|---|---|---|---|---|---|"]
+        for m in rig.muscles:
+            rows.append(f"| {m.name} | {'-'.join(m.joints)} | {m.r1:.3f} | {m.r2:.3f} | "
+                        f"{m.k:.0f} | {m.rest_length:.3f} |")
+        display(Markdown("\\n".join(rows)))
+
+        knee = rig.dof_index("knee_l")
+        angles = np.zeros((121, rig.n_dof))
+        angles[:, knee] = np.radians(np.arange(121))
+        names = [m.name for m in rig.muscles]
+        E = jl.muscles.energies(rig, angles)[:, names.index("knee_l")]
+        s = jl.muscles.lengths(rig, angles)[:, names.index("knee_l")]
+        fig, ax = plt.subplots(1, 2, figsize=(9, 3))
+        ax[0].plot(np.arange(121), s); ax[0].set_ylabel("knee muscle length (m)")
+        ax[1].plot(np.arange(121), E); ax[1].set_ylabel("knee muscle energy (J)")
+        for a in ax:
+            a.set_xlabel("knee flexion (deg)")
+        plt.show()
+        m_knee = rig.muscles[names.index("knee_l")]
+        assert np.allclose(s, eq.spring_length(m_knee.r1, angles[:, knee]))
+        assert np.all(np.diff(E) >= 0)
+        """),
+        md("""
+        ## 5. Choosing k: the seed's two ranges are one takeoff speed
+
+        The seed found its stiffness empirically so that the character reaches a **1-1.5 m
+        long jump** and a **0.5-0.75 m vertical jump**. A flat jump with takeoff speed v goes
+        at most $v^2/g$ far (at 45°), and a vertical one rises $v^2/(2g)$ (notebook 04 derives
+        both from the reach envelope). Inverting each:
+        """),
+        code("""
+        display(derivation(eq.speed_for_flat_distance, d=1.5))
+        display(derivation(eq.speed_for_vertical_height, h=0.75))
+        long_speeds = eq.speed_for_flat_distance(np.array([1.0, 1.5]))
+        vertical_speeds = eq.speed_for_vertical_height(np.array([0.5, 0.75]))
+        print("long jump 1-1.5 m needs", np.round(long_speeds, 3), "m/s")
+        print("vertical 0.5-0.75 m needs", np.round(vertical_speeds, 3), "m/s")
+        assert np.allclose(long_speeds, vertical_speeds)        # the same range of speed
+        assert np.allclose(long_speeds, [3.13, 3.84], atol=0.005)
+        """),
+        md("""
+        Both ranges ask for the same takeoff speed, **3.13-3.84 m/s**: a ballistic point mass
+        with speed v always jumps twice as far as it jumps high. So the seed's calibration is
+        really one number, the greatest takeoff speed the muscles give, and k is chosen to
+        produce it. The energy of the muscles at the bottom of the windup becomes kinetic
+        energy, so v grows like √k. The panel scales every muscle of the default rig by the
+        slider's factor and asks the controller for the greatest takeoff speed by the energy
+        method (`jl.controller.max_takeoff_speed`, the seed's budget); it starts at the factor
+        `jl.calibrate_stiffness` picks (the middle of the seed's range).
+        """),
+        code("""
+        from jumplab.controller.model import rig_model
+        from jumplab.widgets.muscles import calibration_panel
+        rig = jl.humanoid_2d()
+        cal = jl.calibrate_stiffness(rig, method="energy")
+        speed_of_scale = lambda s: jl.controller.max_takeoff_speed(
+            rig_model(rig.with_stiffness(s)), "energy")
+        calib = calibration_panel(speed_of_k=speed_of_scale, k=cal.scale,
+                                  k_range=(0.2 * cal.scale, 3.0 * cal.scale), k_unit="× default")
+        print(f"calibrated scale {cal.scale:.3g}: k = " +
+              ", ".join(f"{j} {v / 1000:.1f} kN/m" for j, v in cal.stiffness.items()))
+        calib
+        """),
+        code("""
+        calib.set(k=cal.scale)
+        assert calib.result["in_seed_long"] and calib.result["in_seed_vertical"]
+        calib.set(k=0.4 * cal.scale)
+        assert not calib.result["in_seed_long"]
+        v1 = calib.result["speed"]
+        calib.set(k=1.6 * cal.scale)
+        assert np.isclose(calib.result["speed"] / v1, 2.0, rtol=0.05)     # v grows like √k
+        calib.set(k=cal.scale)
+        """),
+        Ex("02.3", "answer_02_3 = float(eq.speed_for_flat_distance(1.5))"),
+        md("""
+        ## 6. The character against people
+
+        Human reference figures: a standing vertical jump raises the CoM about **0.25-0.55 m**
+        (takeoff about 2.2-3.3 m/s); a standing long jump is about **2-2.5 m** for young adults
+        (world best 3.71 m); leg stiffness in hopping and running is about **7-16 kN/m**
+        (Farley & Gonzalez 1996).
+        """),
+        code("""
+        rows = [("vertical jump (m)", "0.5-0.75", "0.25-0.55"),
+                ("long jump (m)", "1-1.5", "2-2.5 (best 3.71)"),
+                ("takeoff speed (m/s)", "3.13-3.84", "2.2-3.3 (vertical)")]
+        table = ["| | seed's character | people |", "|---|---|---|"]
+        table += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+        display(Markdown("\\n".join(table)))
+        # a person's vertical takeoff speed gives this ballistic long jump:
+        v_people = eq.speed_for_vertical_height(np.array([0.25, 0.55]))
+        print("people's vertical speeds", np.round(v_people, 2), "m/s -> ballistic long jump",
+              np.round(eq.max_flat_distance(v_people), 2), "m")
+        assert (eq.max_flat_distance(v_people) < 2.0).all()
+        """),
+        md("""
+        The character jumps **higher** than most people (0.5-0.75 m against 0.25-0.55 m) but
+        **shorter** (1-1.5 m against 2-2.5 m). A point mass cannot do both like a person: a
+        person's long jump is measured from toes at takeoff to heels at landing, so it adds the
+        forward lean at takeoff and the legs thrown forward at landing (together near a metre)
+        to the CoM's ballistic flight, and the arm swing adds speed. The character's muscles
+        are not the same quantity as a person's *leg* stiffness: leg stiffness is the force on
+        the whole leg per metre of leg shortening, while k belongs to one spring crossing one
+        joint on a short lever. Notebook 07 works out the character's leg stiffness and
+        compares it with 7-16 kN/m.
+        """),
+    ]
+    b.summary = [
+        "A muscle is a linear spring across three joints; its length is 2r cos(θ/2), "
+        "the seed's law-of-sines form simplified — the literal form is 0/0 at a straight limb.",
+        "Compression Δ = s_rest - s grows as the joint bends; force kΔ and energy ½kΔ² grow "
+        "with it.",
+        "The seed's two calibration ranges are one takeoff speed, 3.13-3.84 m/s; k is "
+        "chosen to produce it (v grows like √k).",
+        "The character jumps higher and shorter than people: a point mass's long jump is "
+        "twice its vertical jump.",
+    ]
+    b.next_steps = [
+        "Set r1 ≠ r2 in `eq.spring_length_general` and see how the length curve changes.",
+        "Find the k in the calibration panel that reaches a human 0.4 m vertical jump.",
+        "Notebook 03 turns the spring force into a torque and the torque into motion.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 03 torque and motion
+# ==========================================================================================
+@book(3)
+def _nb03() -> Book:
+    b = Book(3, objectives=[
+        "turn a muscle's force into a torque on its joint: the seed's τ = rF against the true "
+        "moment arm r sin(θ/2)",
+        "see why the torque dies as the leg straightens, and what that means for the thrust",
+        "follow the seed's chain torque → angular impulse → momentum → acceleration",
+        "compute a limb's angular acceleration a_θ = τ / (m r²)",
+    ])
+    b.cells += [
+        md("""
+        ## 1. From force to torque
+
+        The muscles cannot simply be summed as forces: each one turns its joint. The seed
+        writes $\\tau = rF$, which is right only if the force acts at right angles to the lever
+        r. The spring acts along the chord between its anchors; the perpendicular distance from
+        the joint to that chord, the **moment arm**, is the altitude of the isosceles triangle:
+        """),
+        code("derivation(eq.moment_arm, r=0.12, theta=np.pi / 2)"),
+        code("derivation(eq.seed_torque, r=0.12, F=-500.0)"),
+        md("""
+        The true torque is the force times the moment arm. Sympy derives it a second way, as
+        minus the derivative of the spring's energy with respect to the joint angle (virtual
+        work), and checks the two agree. Negative torques extend the joint.
+        """),
+        code("derivation(eq.muscle_torque, k=8000.0, r=0.12, theta=np.pi / 2, s_rest=0.24)"),
+        code("""
+        import sympy as sp
+        k, r, th, s_rest = (eq.muscle_torque.symbols[n] for n in ("k", "r", "theta", "s_rest"))
+        energy = k * (s_rest - 2 * r * sp.cos(th / 2)) ** 2 / 2
+        assert sp.simplify(eq.muscle_torque.expr + sp.diff(energy, th)) == 0   # τ = -dE/dθ
+        # numeric call against sympy at random points
+        rng = np.random.default_rng(1)
+        args = (rng.uniform(1e3, 4e4, 40), rng.uniform(0.05, 0.2, 40),
+                rng.uniform(0.0, 3.0, 40))
+        assert np.allclose(eq.muscle_torque(*args, 2 * args[1]),
+                           eq.muscle_torque.lambdified(*args, 2 * args[1]))
+        """),
+        md("""
+        ## 2. The seed's torque against the true one
+
+        Move the sliders. The ratio true / seed is exactly sin(θ/2): the seed overstates the
+        torque everywhere except when the limb is folded flat, and most of all near straight.
+        """),
+        code("""
+        from jumplab.widgets.muscles import torque_panel
+        torque = torque_panel(theta_deg=60.0, r=0.12, k=8000.0, mass=3.26, length=0.43)
+        torque
+        """),
+        code("""
+        for angle in (20.0, 60.0, 120.0):
+            torque.set(theta=angle)
+            assert np.isclose(torque.result["ratio"], np.sin(np.radians(angle) / 2))
+            assert torque.result["true_torque"] < torque.result["seed_torque"]
+        torque.set(theta=60.0)
+        """),
+        md("""
+        **Why the torque dies as the leg straightens.** Two factors vanish together at θ = 0:
+        the compression Δ (the spring is back at its rest length) and the moment arm r sin(θ/2)
+        (the chord passes through the joint). Near straight the true torque falls like θ³
+        while the seed's falls like θ². During the thrust the leg extends toward straight, so
+        the push fades out at the end of the thrust rather than stopping abruptly, and the
+        last few degrees of extension add almost nothing to the takeoff speed.
+        """),
+        code("""
+        small = np.array([0.05, 0.1, 0.2])
+        true_small = -eq.muscle_torque(8000.0, 0.12, small, 0.24)
+        seed_small = eq.seed_torque(0.12, -eq.hooke_force(8000.0, eq.compression(0.24, eq.spring_length(0.12, small))))
+        slope_true = np.polyfit(np.log(small), np.log(true_small), 1)[0]
+        slope_seed = np.polyfit(np.log(small), np.log(seed_small), 1)[0]
+        print(f"near straight: true torque ~ theta^{slope_true:.2f}, seed's ~ theta^{slope_seed:.2f}")
+        assert abs(slope_true - 3) < 0.05 and abs(slope_seed - 2) < 0.05
+        """),
+        Ex("03.1", """
+            answer_03_1 = float(-eq.muscle_torque(8000.0, 0.12, np.radians(90), 0.24))
+            """),
+        Ex("03.3", """
+            # true / seed = sin(θ/2) = 1/2
+            answer_03_3 = float(np.degrees(2 * np.arcsin(0.5)))
+            """),
+        md("""
+        ## 3. From torque to motion (the seed's chain)
+
+        The seed turns torque into motion in four steps: a torque over a time step is an
+        angular impulse, $L = \\tau\\,dt$; the angular momentum gives a tangential linear
+        momentum $p = L/r$ at the end of a lever r; the change of momentum is an acceleration
+        $a = \\frac{1}{m}\\frac{dp}{dt}$; and summed over the muscles this gives the body's
+        acceleration.
+        """),
+        code("""
+        display(derivation(eq.angular_impulse, tau=40.0, dt=1 / 60))
+        display(derivation(eq.tangential_momentum, L=40.0 / 60, r=0.43))
+        display(derivation(eq.linear_acceleration, m=3.26, dp=40.0 / 60 / 0.43, dt=1 / 60))
+        """),
+        code("""
+        tau, dt, r_limb, m_limb = 40.0, 1 / 60, 0.43, 3.26
+        L = eq.angular_impulse(tau, dt)
+        p = eq.tangential_momentum(L, r_limb)
+        a = eq.linear_acceleration(m_limb, p, dt)
+        print(f"L = {float(L):.4f} N m s, p = {float(p):.4f} kg m/s, a = {float(a):.2f} m/s^2")
+        assert np.isclose(a, tau / (m_limb * r_limb))     # the chain is F = τ / r, a = F / m
+        """),
+        md("""
+        ## 4. Angular acceleration
+
+        For the thrust the seed uses the rotational form directly: with the limb's mass m at
+        its length r, $I = m r^2$ and $\\tau = I a_\\theta$. The right panel of the torque
+        widget above plots it; the mass and length sliders change it.
+        """),
+        code("""
+        display(derivation(eq.moment_of_inertia, m=3.26, r=0.43))
+        display(derivation(eq.angular_acceleration, tau=40.0, m=3.26, r=0.43))
+        a_theta = eq.angular_acceleration(tau, m_limb, r_limb)
+        assert np.isclose(a_theta, a / r_limb)         # tangential a = r a_θ
+        torque.set(mass=6.5)
+        heavy = torque.result["angular_acceleration"]
+        torque.set(mass=3.26)
+        assert np.isclose(heavy * 6.5, torque.result["angular_acceleration"] * 3.26)
+        """),
+        Ex("03.2", "answer_03_2 = float(eq.angular_acceleration(40.0, 3.26, 0.43))"),
+        md("""
+        ## 5. The whole rig
+
+        `jl.muscles.joint_torques` gives every muscle's torque on its joint for a batch of
+        poses, in either form. A crouch (hips, knees and ankles bent) shows how much larger
+        the seed's torques are than the true ones.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        pose = np.zeros(rig.n_dof)
+        for name, deg in (("hip_l.flex", 70), ("hip_r.flex", 70), ("knee_l.flex", 100),
+                          ("knee_r.flex", 100), ("ankle_l.flex", 30), ("ankle_r.flex", 30)):
+            pose[rig.dof_names.index(name)] = np.radians(deg)
+        true_t = jl.muscles.torques(rig, pose, form="true")
+        seed_t = jl.muscles.torques(rig, pose, form="seed")
+        rows = ["| muscle | true τ (N·m) | seed τ (N·m) | seed / true |", "|---|---|---|---|"]
+        for m, t, s in zip(rig.muscles, true_t, seed_t):
+            rows.append(f"| {m.name} | {t:.1f} | {s:.1f} | {s / t:.2f} |")
+        display(Markdown("\\n".join(rows)))
+        assert np.all(np.abs(seed_t) >= np.abs(true_t) - 1e-9)
+        """),
+    ]
+    b.summary = [
+        "The seed's τ = rF assumes a perpendicular force; the true moment arm of the chord is "
+        "r sin(θ/2), so the true torque is sin(θ/2) times the seed's.",
+        "τ = -dE/dθ: sympy derives the true torque from the energy and checks it.",
+        "Compression and moment arm both vanish at full extension: the torque dies like θ³ as "
+        "the leg straightens.",
+        "Torque → impulse → momentum → acceleration, and a_θ = τ / (m r²).",
+    ]
+    b.next_steps = [
+        "Change r in the torque panel: how do both torques scale with it?",
+        "Compare `form=\"seed\"` and `form=\"true\"` jumps in notebook 06.",
+        "Notebook 04 finds the takeoff velocity these torques must produce.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 04 path estimation
+# ==========================================================================================
+@book(4)
+def _nb04() -> Book:
+    b = Book(4, objectives=[
+        "derive the takeoff velocity that lands the CoM on a target after an air time",
+        "derive the windup acceleration, from rest and from a moving start",
+        "find the air time that needs the least takeoff speed, t* = sqrt(2|Δ|/g)",
+        "draw the reach envelope (safety parabola) of a character with a greatest speed",
+        "plan a jump by its apex height instead of its air time",
+    ])
+    b.cells += [
+        md("""
+        ## 1. The takeoff velocity
+
+        In the air the CoM is a projectile: $x = x_0 + v_0 t + \\tfrac12 a t^2$ with
+        $a = (0, -g)$. Landing on the target after $t_{air}$ fixes the takeoff velocity:
+        """),
+        code("derivation(eq.takeoff_velocity, x0=[0.0, 1.0], x=[1.2, 1.0], t_air=0.5)"),
+        code("""
+        v0 = eq.takeoff_velocity([0.0, 1.0], [1.2, 1.0], 0.5)
+        landing = eq.ballistic_position([0.0, 1.0], v0, 0.5)
+        assert np.allclose(landing, [1.2, 1.0])
+        # 3D works the same, with z to the character's right
+        v3 = eq.takeoff_velocity([0.0, 1.0, 0.0], [1.0, 1.0, 0.4], 0.5)
+        assert np.allclose(eq.ballistic_position([0.0, 1.0, 0.0], v3, 0.5), [1.0, 1.0, 0.4])
+        """),
+        Ex("04.1", "answer_04_1 = eq.takeoff_velocity([0.0, 1.0], [1.2, 1.0], 0.5)"),
+        md("""
+        ## 2. The windup acceleration
+
+        The windup and thrust must bring the CoM from its initial velocity to $v_0$ within
+        $t_{windup}$:
+        """),
+        code("derivation(eq.windup_acceleration, v0=[2.4, 2.45], v_initial=[0.5, 0.0], t_windup=0.3)"),
+        code("""
+        a_rest = eq.windup_acceleration([2.4, 2.45], None, 0.3)
+        a_moving = eq.windup_acceleration([2.4, 2.45], [0.5, 0.0], 0.3)
+        assert np.allclose(a_rest, np.array([2.4, 2.45]) / 0.3)
+        assert a_moving[0] < a_rest[0]     # a running start needs less horizontal push
+        """),
+        md("""
+        ## 3. Choosing the air time: the least-speed jump
+
+        Any air time lands on the target, but a short one needs a fast, flat takeoff and a long
+        one a fast, steep one. In between lies the air time that needs the least speed. Setting
+        $d|v_0|^2/dt = 0$:
+        """),
+        code("""
+        display(derivation(eq.min_speed_air_time, x0=[0.0, 0.0], x=[1.0, 0.5]))
+        display(derivation(eq.min_takeoff_speed, x0=[0.0, 0.0], x=[1.0, 0.5]))
+        """),
+        code("""
+        dx = np.array([1.0, 0.5])
+        ts = np.linspace(0.2, 1.0, 801)
+        speeds = np.linalg.norm(eq.takeoff_velocity(np.zeros(2), dx, ts), axis=-1)
+        t_star = float(eq.min_speed_air_time(np.zeros(2), dx))
+        assert abs(ts[np.argmin(speeds)] - t_star) < 2e-3          # the brute-force minimum
+        assert np.isclose(speeds.min(), eq.min_takeoff_speed(np.zeros(2), dx), rtol=1e-5)
+        """),
+        Ex("04.2", "answer_04_2 = float(eq.min_speed_air_time([0.0, 0.0], [1.0, 0.5]))"),
+        Ex("04.4", "answer_04_4 = float(eq.min_takeoff_speed([0.0, 0.0], [1.0, 0.5]))"),
+        md("""
+        ## 4. The reach envelope
+
+        Turn the question round: with at most speed v, which targets can the character reach?
+        Eliminating the air time gives the *safety parabola*; the flat and vertical limits are
+        where it meets Δy = 0 and Δx = 0:
+        """),
+        code("""
+        display(derivation(eq.reach_height, dx=1.0, v=3.5))
+        display(derivation(eq.max_flat_distance, steps=False, v=3.5))
+        display(derivation(eq.max_vertical_height, steps=False, v=3.5))
+        """),
+        md("""
+        The panel puts it together. Move the target and the air time: the solid flight uses
+        your air time, the dashed one the least-speed t*. The grey region is what a character
+        with the greatest speed on the last slider can reach; on the right, the takeoff speed
+        against the air time has its minimum at t*.
+        """),
+        code("""
+        from jumplab.widgets.path import path_panel
+        path = path_panel(dx=1.2, dy=0.0, t_air=0.5, v_max=3.8)
+        path
+        """),
+        code("""
+        path.set(dx=1.2, dy=0.0, t_air=0.3)
+        fast = path.result["speed"]
+        path.set(t_air=path.result["t_star"])
+        assert path.result["speed"] < fast
+        assert np.isclose(path.result["speed"], path.result["min_speed"])
+        path.set(dx=2.0, dy=0.5, v_max=3.8)
+        assert not path.result["reachable"]       # beyond the envelope of 3.8 m/s
+        path.set(dx=1.2, dy=0.0, t_air=0.5)
+        """),
+        md("""
+        The character's greatest speed comes from its muscles (notebooks 02 and 07).
+        `jl.controller.max_takeoff_speed` estimates it from the rig; put it on the last slider
+        to see the default character's own envelope. `plan_jump` refuses a target outside the
+        envelope with an `UnreachableTargetError` that says how far the character can reach
+        (notebook 09).
+        """),
+        code("""
+        from jumplab.controller.model import rig_model
+        v_char = jl.controller.max_takeoff_speed(rig_model(jl.humanoid_2d()), "torque")
+        print(f"the default character's greatest takeoff speed (torque method): {v_char:.2f} m/s")
+        print(f"flat reach {float(eq.max_flat_distance(v_char)):.2f} m, "
+              f"vertical reach {float(eq.max_vertical_height(v_char)):.2f} m")
+        path.set(v_max=float(np.clip(v_char, 2.0, 6.0)))
+        v = path.values
+        assert np.isclose(path.result["reach_height"], eq.reach_height(v["dx"], v["v_max"]))
+        """),
+        Ex("04.3", "answer_04_3 = float(eq.max_flat_distance(3.5))"),
+        md("""
+        ## 5. Planning by apex height
+
+        The seed's future work suggests giving the height instead of the time. The vertical
+        speed follows from the apex, $v_{0y} = \\sqrt{2gH}$, the air time is the later root of
+        $\\Delta y = v_{0y} t - \\tfrac12 g t^2$ and the horizontal speed covers the distance in
+        that time. Notebook 11 uses it to jump over obstacles.
+        """),
+        code("""
+        display(derivation(eq.apex_air_time, H=0.5, dy=0.0))
+        display(derivation(eq.apex_takeoff_velocity, steps=False, x0=[0.0, 0.0], x=[1.2, 0.0], H=0.5))
+        """),
+        code("""
+        from jumplab.widgets.path import apex_panel
+        apex = apex_panel(dx=1.2, dy=0.0, H=0.5)
+        apex
+        """),
+        code("""
+        apex.set(H=0.8)
+        assert abs(apex.result["apex"] - 0.8) < 0.01
+        assert apex.result["speed"] >= apex.result["min_speed"]   # no apex beats the least speed
+        apex.set(H=0.5)
+        """),
+    ]
+    b.summary = [
+        "v0 = (x - x0)/t_air - g t_air/2 lands the CoM on the target; a = (v0 - v_initial)/t_windup.",
+        "The least-speed air time is t* = sqrt(2|Δ|/g), with |v0|² = g(|Δ| + Δy) there.",
+        "A character with greatest speed v reaches the points under the safety parabola: v²/g "
+        "flat, v²/(2g) straight up.",
+        "By apex height: v0y = sqrt(2gH) and t_air the later root of the flight.",
+    ]
+    b.next_steps = [
+        "Find the target up a step that needs exactly the speed of a flat 1.5 m jump.",
+        "In the path panel, shorten the air time until the jump needs more than the greatest speed.",
+        "Notebook 05 finds the crouch that produces this takeoff velocity.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 05 windup
+# ==========================================================================================
+@book(5)
+def _nb05() -> Book:
+    b = Book(5, objectives=[
+        "solve the leg's inverse kinematics with cyclic coordinate descent (CCD), one sweep at "
+        "a time, and compare it with the analytic two-bone solution",
+        "compute the support polygon, the CoM's ground projection and the balance error",
+        "see the sampling prism the windup draws pelvis positions from, and the sample cloud "
+        "coloured by score with the chosen pose",
+        "tune the seed's discrete PD controller with sliders and read its step response",
+    ])
+    b.cells += [
+        md("""
+        ## 1. CCD, sweep by sweep
+
+        To crouch, the controller moves the pelvis and must find leg angles that keep the feet
+        where they are: inverse kinematics. The seed uses cyclic coordinate descent (Jeff
+        Lander's "Kine"): from the joint nearest the end to the root, rotate each joint by the
+        angle between *joint → end* and *joint → target* (found with a dot product), clamp it
+        to the joint's limits, and repeat. `jumplab.ik.ccd` does this for a whole batch of
+        targets at once; `ccd_history` stops it after 0, 1, 2, ... sweeps so each can be drawn.
+        """),
+        code("""
+        from jumplab import ik
+        from jumplab.widgets.windup import ccd_history, ccd_panel
+
+        rig = jl.humanoid_2d()
+        chain = ik.leg_chain(rig, "l")
+        rest = rig.fk().positions
+        hip = rest[rig.index("hip_l")]
+        target = hip + np.array([0.25, -0.6])
+        hist = ccd_history(rig, chain, target, sweeps=6)
+
+        fig, axes = plt.subplots(1, 7, figsize=(12, 3), sharey=True)
+        for i, ax in enumerate(axes):
+            for j in range(i):
+                ax.plot(*hist["positions"][j].T, "-", color="C0", alpha=0.2)
+            ax.plot(*hist["positions"][i].T, "-o", color="C0", lw=2)
+            ax.plot(*target, "*", color="C3", ms=12)
+            ax.set_title(f"sweep {i}\\n{hist['residual'][i] * 100:.1f} cm")
+            ax.set_aspect("equal"); ax.set_xticks([])
+        plt.show()
+        assert np.all(np.diff(hist["residual"]) <= 1e-12)      # each sweep gets closer
+        """),
+        md("""
+        Move the target and step through the sweeps. The dashed leg is the analytic solution
+        (law of cosines); the right panel shows how fast CCD closes in. It is greedy: the
+        first sweeps do most of the work, the last millimetres take many more.
+        """),
+        code("""
+        ccd = ccd_panel(rig, dx=0.25, dy=-0.6, sweep=1)
+        ccd
+        """),
+        code("""
+        ccd.set(sweep=ccd.max_sweeps)
+        assert ccd.result["residual"] < 2e-3 and ccd.result["analytic_residual"] < 1e-9
+        assert abs(ccd.result["knee_ccd"] - ccd.result["knee_analytic"]) < 2.0   # degrees
+        ccd.set(dx=0.0, dy=-0.95)       # beyond the leg's reach: both stretch toward it
+        assert not ccd.result["reachable"] and ccd.result["residual"] > 0.05
+        ccd.set(dx=0.25, dy=-0.6, sweep=1)
+        """),
+        md("""
+        ## 2. The analytic leg, and what each costs
+
+        A planar hip-knee-ankle chain has a closed form: the law of cosines gives the knee
+        from the hip-ankle distance, $d^2 = l_1^2 + l_2^2 + 2 l_1 l_2\\cos\\theta$ (θ the knee
+        flexion), and the hip angle follows. The windup plants the feet for thousands of
+        pelvis positions with `ik.plant_feet`, which uses it.
+        """),
+        code("""
+        import time
+        n = scaled(2000, 200)
+        rng = np.random.default_rng(0)
+        targets = hip + np.column_stack([rng.uniform(-0.2, 0.4, n), rng.uniform(-0.8, -0.45, n)])
+        l1 = float(np.linalg.norm(rest[rig.index("knee_l")] - hip))
+        l2 = float(np.linalg.norm(rest[rig.index("ankle_l")] - rest[rig.index("knee_l")]))
+        t0 = time.perf_counter(); res = ik.ccd(rig, chain, targets); t_ccd = time.perf_counter() - t0
+        t0 = time.perf_counter(); h, k = ik.two_bone(l1, l2, targets - hip); t_an = time.perf_counter() - t0
+        print(f"{n} targets: CCD {t_ccd * 1e3:.1f} ms (mean {res.iterations.mean():.0f} sweeps, "
+              f"{res.reached.mean():.0%} reached), analytic {t_an * 1e3:.2f} ms")
+        assert res.reached.mean() > 0.9 and t_an < t_ccd
+        """),
+        Ex("05.1", """
+            l1, l2, d = 0.43, 0.43, 0.70
+            answer_05_1 = float(np.degrees(ik.two_bone(l1, l2, [0.0, -d])[1]))
+            """, context="from jumplab import ik"),
+        md("""
+        ## 3. Support polygon and balance
+
+        The character is balanced when its CoM lies over the support polygon: the convex hull
+        of the feet's ground contacts (the seed uses the rectangle around them). The balance
+        error is the ground distance of the CoM's projection from the polygon's centroid.
+        """),
+        code("derivation(eq.balance_error, com=[0.05, 0.95, 0.02], centroid=[0.0, 0.0, 0.0])"),
+        code("""
+        from jumplab import balance
+        rig3 = jl.humanoid_3d()
+        cp = rig3.contact_points()
+        hull = balance.support_polygon(cp, "hull")
+        rect = balance.support_polygon(cp, "rectangle")
+        pelvis = np.array(rig3.root.offset, dtype=float)
+        shifts = np.linspace(-0.25, 0.25, 11)
+        pelvis_batch = pelvis + np.column_stack([shifts, np.zeros_like(shifts) - 0.1,
+                                                 np.zeros_like(shifts)])
+        planted = ik.plant_feet(rig3, pelvis_batch)
+        com = rig3.com(planted.angles, pelvis_batch)
+        err = balance.balance_error(com, rig3.contact_points(planted.angles, pelvis_batch))
+        ok = balance.is_balanced(com, rig3.contact_points(planted.angles, pelvis_batch))
+
+        fig, ax = plt.subplots(1, 2, figsize=(10, 3.5))
+        closed = np.vstack([hull, hull[:1]])
+        ax[0].plot(closed[:, 0], closed[:, 1], "-", label="hull")
+        r_closed = np.vstack([rect, rect[:1]])
+        ax[0].plot(r_closed[:, 0], r_closed[:, 1], "--", label="seed's rectangle")
+        ax[0].plot(cp[:, 0], cp[:, 2], "k.", label="contacts")
+        ax[0].scatter(com[:, 0], com[:, 2], c=ok, cmap="coolwarm_r", zorder=3, label="CoM projection")
+        ax[0].set_xlabel("x (m)"); ax[0].set_ylabel("z (m)"); ax[0].set_aspect("equal")
+        ax[0].legend(fontsize=7); ax[0].set_title("support polygon (3D rig, ground plane)")
+        ax[1].plot(shifts, err, "-o")
+        ax[1].set_xlabel("pelvis shift forward (m)"); ax[1].set_ylabel("balance error (m)")
+        ax[1].set_title("shifting the pelvis with the feet planted")
+        plt.show()
+        print("balanced:", dict(zip(np.round(shifts, 2), ok)))
+        assert ok[len(shifts) // 2] and not ok[0] and not ok[-1]
+        """),
+        Ex("05.4", """
+            cp2 = np.array([[-0.05, 0.0], [0.20, 0.0]])
+            answer_05_4 = float(balance.balance_error([0.15, 0.9], cp2))
+            """, context="from jumplab import balance"),
+        md("""
+        ## 4. The sampling prism and the sample cloud
+
+        Most pelvis positions are useless: the character would fall over. The seed samples
+        only inside the prism where it is balanced: the support polygon extruded from the
+        deepest crouch up to the standing pelvis height. For each sample the feet are planted
+        (IK; near the prism's low front and back corners the joint limits forbid it), the
+        muscles' torques give an acceleration (torque method) or their energy a
+        kinetic energy (energy method), and the samples are ordered by how far that is from
+        what the path estimate asked for; among the best, balance picks the pose.
+        """),
+        code("""
+        prism = balance.balance_prism(rig)
+        samples = prism.sample(scaled(1500, 300), seed=0)
+        planted = ik.plant_feet(rig, samples)
+        com2 = rig.com(planted.angles, samples)
+        err2 = balance.balance_error(com2, rig.contact_points(planted.angles, samples))
+        ok2 = planted.reached
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        sc = ax.scatter(samples[ok2, 0], samples[ok2, 1], c=err2[ok2], s=8, cmap="viridis_r")
+        ax.plot(samples[~ok2, 0], samples[~ok2, 1], "x", color="0.6", ms=4,
+                label="feet cannot stay planted")
+        ax.legend(fontsize=7)
+        fig.colorbar(sc, label="balance error (m)")
+        ax.axhline(prism.y_low, ls=":", color="0.5"); ax.axhline(prism.y_high, ls=":", color="0.5")
+        ax.set_xlabel("pelvis x (m)"); ax.set_ylabel("pelvis y (m)")
+        ax.set_title("the balance prism, samples coloured by balance error")
+        plt.show()
+        print(f"{ok2.mean():.0%} of the samples can plant both feet within the joint limits")
+        assert prism.contains(samples).all() and ok2.mean() > 0.5
+        """),
+        md("""
+        Now the controller's own samples for a jump: `jl.plan_jump` keeps the windup's samples,
+        their scores and the chosen one in `jump.windup`. The panel plans a torque jump to the
+        distance on the slider and colours the cloud by score; the red circles are the best
+        samples, the star the chosen pelvis position.
+        """),
+        code("""
+        from functools import partial
+        from jumplab.widgets.windup import sampling_panel
+        n_samples = scaled(1000, 200)
+        plan = lambda d: jl.plan_jump(rig, (d, 0.0), method="torque", n_samples=n_samples)
+        cloud = sampling_panel(plan, distance=1.2, best=10, standing_pelvis=rig.root.offset)
+        cloud
+        """),
+        code("""
+        assert cloud.result["n_samples"] > 0 and cloud.result["depth"] > 0
+        assert cloud.result["chosen_score"] <= np.min(cloud.result["best_scores"]) + 1e-9 or \\
+            cloud.result["chosen_score"] in cloud.result["best_scores"]
+        cloud.set(best=30)
+        assert len(cloud.result["best_scores"]) == 30
+        """),
+        md("""
+        ## 5. PD control
+
+        The seed uses proportional-derivative control for positional adjustments (moving the
+        pelvis to the chosen windup position) and upper-body balance. Its discrete form uses
+        the change of error per step, so its kd depends on the control rate:
+        """),
+        code("""
+        display(derivation(eq.pd_output, kp=2.0, kd=0.5, e=0.10, e_prev=0.16))
+        display(derivation(eq.discrete_derivative_gain, Kd=0.05, dt=1 / 60))
+        """),
+        md("""
+        The panel drives a unit point mass to a set point of 1 with `jl.control.step_response`.
+        Critical damping for this plant is at Kd = 2√kp; less overshoots, more creeps. Lower
+        the control rate with high gains and the discrete loop goes unstable, although the
+        same continuous gains are fine: the discrete derivative kd = Kd/Δt grows too large.
+        """),
+        code("""
+        from jumplab.widgets.windup import pd_panel
+        pd = pd_panel(kp=100.0, Kd=10.0, rate=60.0)
+        pd
+        """),
+        code("""
+        pd.set(kp=100.0, Kd=5.0, rate=60.0)
+        under = pd.result["overshoot"]
+        pd.set(Kd=pd.result["critical_Kd"])
+        assert pd.result["overshoot"] < 0.02 < under             # critical damping: no overshoot
+        pd.set(kp=400.0, Kd=40.0, rate=10.0)
+        assert not pd.result["stable"]                           # too slow a loop for these gains
+        pd.set(kp=100.0, Kd=10.0, rate=60.0)
+        """),
+        Ex("05.2", "answer_05_2 = float(eq.pd_output(2.0, 0.5, 0.10, 0.16))"),
+        Ex("05.3", "answer_05_3 = float(eq.discrete_derivative_gain(0.05, 1 / 60))"),
+    ]
+    b.summary = [
+        "CCD rotates one joint at a time toward the target; it is simple and greedy, closing "
+        "most of the gap in a few sweeps and the last millimetres slowly.",
+        "The analytic two-bone solver (law of cosines) is exact and far faster; planting the "
+        "feet for thousands of samples uses it.",
+        "Balanced means the CoM's ground projection is inside the support polygon; the error "
+        "is its distance from the centroid.",
+        "The windup samples pelvis positions inside the balance prism and scores each; the "
+        "discrete PD's kd is the continuous gain over the time step.",
+    ]
+    b.next_steps = [
+        "Put the CCD target out of reach and watch the leg stretch toward it.",
+        "Find the lowest control rate at which kp = 200 with critical damping stays stable.",
+        "Notebook 06 runs the whole torque-based jump stage by stage.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 00 start here
+# ==========================================================================================
+@book(0)
+def _nb00() -> Book:
+    b = Book(0, objectives=[
+        "name the five stages of a jump and what the controller does in each",
+        "plan one complete jump in a few lines and watch it",
+        "learn how the workbook works: sliders, derivations, exercises and their self-checks",
+    ])
+    rows = "\n".join(f"| [{n:02d}]({s}.ipynb) | {t} |" for n, (s, t) in ORDER.items())
+    b.cells += [
+        md("""
+        ## 1. A jump in five stages
+
+        The seed (a talk, "Controller for Jumping Animations to Achieve Target Positions")
+        makes a character jump and land on a target by simulating its muscles as springs. A
+        jump has five stages; the controller handles them through in-air:
+
+        1. **path estimation** (before the jump): the takeoff velocity that lands the CoM on
+           the target after an air time;
+        2. **windup** (crouch): a pelvis position chosen by sampling, whose bent legs store
+           the energy (or give the acceleration) the takeoff needs;
+        3. **thrust**: the legs extend and push the CoM to the takeoff velocity;
+        4. **in-air**: a ballistic flight;
+        5. **landing**: the feet touch down on the target and the legs absorb the impact.
+        """),
+        code("""
+        from jumplab.stages import STAGE_COLOURS
+        for stage in jl.Stage:
+            print(f"{stage.index}  {stage.label:16s} colour {STAGE_COLOURS[stage]}")
+        assert [s.label for s in jl.Stage][2] == "thrust"
+        """),
+        Ex("00.1", "answer_00_1 = jl.Stage.IN_AIR"),
+        md("""
+        ## 2. One jump in a few lines
+
+        Two controllers are built side by side: **torque-based** (the muscles' torques are
+        integrated into joint motion) and **energy-based** (the stored elastic energy is
+        compared with the kinetic energy the jump needs). Here is an energy-based jump of the
+        default 1.75 m, 70 kg character to a target 1 m ahead:
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        jump = jl.plan_jump(rig, (1.0, 0.0), method="energy")
+        print(jump.summary())
+        assert jump.landing_error < 0.01
+        """),
+        code("""
+        from IPython.display import HTML
+        anim = jl.viz.animate(jump.motion, jump=jump, fps=scaled(30, 6), size=(480, 300))
+        HTML(anim.to_jshtml())
+        """),
+        code("""
+        strip = jl.viz.frame_sequence(jump.motion, n=6, jump=jump)
+        display(strip)
+        stages = [s.label for s in jump.motion.stages]
+        assert stages[0] == "windup" and stages[-1] == "landing" and "in-air" in stages
+        """),
+        md("""
+        ## 3. How to use the workbook
+
+        - **Derivations.** Each equation lives in `jumplab.equations` with its sympy
+          derivation, its LaTeX and a fast numpy call; `derivation(eq.NAME, ...)` shows the
+          steps and the numbers. Try one:
+        """),
+        code("derivation(eq.min_speed_air_time, x0=[0.0, 0.0], x=[1.0, 0.0])"),
+        md("""
+        - **Sliders.** Panels from `jumplab.widgets` hold sliders and a plot; moving a slider
+          (and releasing it) recomputes and moves the plot. Every panel keeps its numbers in
+          `.result`, and `.set(name=value)` moves a slider from code. Step through the jump
+          above frame by frame:
+        """),
+        code("""
+        from jumplab.widgets.compare import frame_panel
+        frames = frame_panel(jump)
+        frames
+        """),
+        code("""
+        frames.set(frame=0)
+        assert frames.result["stage"] == "windup"
+        frames.set(frame=jump.motion.n_frames - 1)
+        assert frames.result["stage"] == "landing"
+        frames.set(frame=0)
+        """),
+        md("""
+        - **Exercises.** Each notebook has exercises. Replace the `...` with your answer and
+          run the cell: the self-check says whether it is right and, if not, what to look at.
+          Instructors find every answer in `notebooks/solutions/`.
+        - **Quick runs.** Tests set `JUMPLAB_QUICK=1`, which shrinks sample counts and grids
+          (`jumplab.config.scaled`), so every notebook also runs in seconds.
+        """),
+        Ex("00.2", "answer_00_2 = float(eq.min_speed_air_time([0.0, 0.0], [1.0, 0.0]))"),
+        md("## 4. Contents\n\n| notebook | topic |\n|---|---|\n" + rows
+           + "\n\nSolutions to every exercise are in `notebooks/solutions/`."),
+    ]
+    b.summary = [
+        "A jump has five stages: path estimation, windup, thrust, in-air and landing.",
+        "`jl.plan_jump(rig, target, method=...)` plans all of them and returns a `Jump` with "
+        "every frame in `jump.motion`.",
+        "Derivations, slider panels and self-checked exercises are the workbook's three tools.",
+    ]
+    b.next_steps = [
+        "Plan a torque-based jump to the same target and compare `summary()`s.",
+        "Try a target on a platform, `(1.0, 0.2)`, or a drop, `(1.0, -0.3)`.",
+        "Notebook 01 builds the skeleton the jump moves.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 06 the torque-based jump
+# ==========================================================================================
+@book(6)
+def _nb06() -> Book:
+    b = Book(6, objectives=[
+        "run the torque-based controller and follow the jump stage by stage",
+        "measure the landing error and how it converges as the windup samples grow",
+        "see the one-sided bias of a naive variant, why it happens, and how it is fixed",
+    ])
+    b.cells += [
+        md("""
+        ## 1. The pipeline, stage by stage
+
+        `plan_jump(..., method="torque")` walks the five stages as a state machine. Each stage
+        leaves its result on the `Jump`: `estimate` (path estimation), `windup`, `thrust`,
+        `flight` and `landed`.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        n_samples = scaled(256, 48)
+        target = (0.8, 0.0)
+        jump = jl.plan_jump(rig, target, method="torque", n_samples=n_samples)
+        print(jump.summary())
+        """),
+        code("""
+        est = jump.estimate
+        print("1. path estimation: t_air =", round(jump.t_air, 3), "s, planned v0 =",
+              np.round(jump.planned_velocity, 3))
+        w = jump.windup
+        print("2. windup: chose sample", w.chosen, "of", len(w.samples), "at pelvis",
+              np.round(w.pelvis, 3))
+        print("3. thrust: takeoff velocity", np.round(jump.takeoff_velocity, 3), "after",
+              round(jump.t_thrust, 3), "s")
+        print("4. in-air: ballistic for", round(jump.t_air, 3), "s")
+        print("5. landing: error", f"{jump.landing_error * 1000:.2f} mm, balanced:", jump.balanced)
+        assert jump.stages[0] == jl.Stage.PATH_ESTIMATION and jump.stages[-1] == jl.Stage.LANDING
+        """),
+        code("""
+        from jumplab.stages import STAGE_COLOURS
+        m = jump.motion
+        fig, ax = plt.subplots(1, 2, figsize=(11, 3.2))
+        for stage in (jl.Stage.WINDUP, jl.Stage.THRUST, jl.Stage.IN_AIR, jl.Stage.LANDING):
+            sel = np.array([s is stage for s in m.stages])
+            ax[0].plot(m.times[sel], m.com[sel, 1], ".", color=STAGE_COLOURS[stage], label=stage.label)
+            ax[1].plot(m.com[sel, 0], m.com[sel, 1], ".", color=STAGE_COLOURS[stage])
+        ax[1].plot(*np.asarray(jump.path)[:, :2].T, "k:", lw=1, label="predicted path")
+        ax[0].set_xlabel("time (s)"); ax[0].set_ylabel("CoM height (m)"); ax[0].legend(fontsize=7)
+        ax[1].set_xlabel("x (m)"); ax[1].set_ylabel("y (m)"); ax[1].set_aspect("equal")
+        ax[1].legend(fontsize=7)
+        plt.show()
+        """),
+        Ex("06.2", """
+            answer_06_2 = float(np.linalg.norm(jump.landing - jump.target))
+            """, context="""
+            rig = jl.humanoid_2d()
+            jump = jl.plan_jump(rig, (0.8, 0.0), method="torque", n_samples=scaled(256, 48))
+            """, check_args="jump=jump"),
+        md("""
+        The windup's job is the seed's acceleration from path estimation:
+        """),
+        code("""
+        display(derivation(eq.windup_acceleration, steps=False, v0=list(jump.planned_velocity),
+                           v_initial=[0.0, 0.0], t_windup=jump.t_windup))
+        """),
+        Ex("06.1", "answer_06_1 = eq.windup_acceleration([2.4, 2.45], [0.5, 0.0], 0.3)"),
+        md("""
+        Step through the frames:
+        """),
+        code("""
+        from jumplab.widgets.compare import frame_panel
+        frames = frame_panel(jump)
+        frames
+        """),
+        code("""
+        frames.set(frame=int(np.argmax(m.com[:, 1])))
+        assert frames.result["stage"] == "in-air"
+        frames.set(frame=0)
+        """),
+        md("""
+        ## 2. Convergence against the number of samples
+
+        The seed reports "inconsistent convergence". The windup picks its pose from random
+        samples, so with few samples the chosen crouch, and the push it gives, vary with the
+        random seed. The thrust then refines the push. Below: the chosen sample's acceleration
+        error and the final landing error against the sample count, over several seeds.
+        """),
+        code("""
+        counts = [8, 16, 32, 64] + ([128, 256] if not quick() else [])
+        seeds = range(scaled(4, 2))
+        acc_err = np.zeros((len(counts), len(seeds)))
+        land_err = np.zeros_like(acc_err)
+        for i, n in enumerate(counts):
+            for j, s in enumerate(seeds):
+                jj = jl.plan_jump(rig, target, method="torque", n_samples=n, seed=s)
+                acc_err[i, j] = jj.windup.acceleration_error[jj.windup.chosen]
+                land_err[i, j] = jj.landing_error
+        fig, ax = plt.subplots(1, 2, figsize=(10, 3))
+        ax[0].loglog(counts, acc_err, "o", color="C0", alpha=0.5)
+        ax[0].loglog(counts, acc_err.mean(1), "-", color="C0")
+        ax[0].set_xlabel("windup samples"); ax[0].set_ylabel("chosen sample's acceleration error")
+        ax[1].semilogx(counts, 1000 * land_err, "o", color="C1", alpha=0.5)
+        ax[1].set_xlabel("windup samples"); ax[1].set_ylabel("landing error (mm)")
+        plt.show()
+        print("spread of the chosen sample's error over seeds:", np.round(acc_err.std(1), 4))
+        assert acc_err.mean(1)[-1] <= acc_err.mean(1)[0] + 1e-9   # more samples, better pick
+        assert land_err.max() < 0.05                              # the thrust refines the rest
+        """),
+        md("""
+        ## 3. The one-sided bias of a naive variant
+
+        The seed's torque jump "favours one side for a straight long jump". A bias with one
+        sign comes from an error with one sign, and path estimation has one built in: it
+        plans the flight from the **standing** CoM, but the CoM leaves the ground later, from
+        where the thrust ends, higher and further forward. A naive controller that flies the
+        planned velocity from the real takeoff point lands **long, every time**. The fix is
+        what the controller's thrust does: it solves for the takeoff velocity that lands on
+        the target from the point where the push actually ends.
+        """),
+        code("""
+        def naive_landing(j):
+            # CoM flight from the real takeoff point with the path estimate's velocity,
+            # down to the touchdown CoM height
+            m = j.motion
+            air = np.array([s is jl.Stage.IN_AIR for s in m.stages])
+            i0 = int(np.argmax(air)) - 1           # last frame on the ground
+            i1 = len(air) - 1 - int(np.argmax(air[::-1])) + 1   # first frame after the flight
+            start, end_y = m.com[i0], m.com[i1, 1]
+            v = np.asarray(j.planned_velocity)
+            g = 9.81
+            # solve start_y + v_y t - g t^2 / 2 = end_y for the later root
+            t = (v[1] + np.sqrt(v[1] ** 2 + 2 * g * (start[1] - end_y))) / g
+            return start[0] + v[0] * t - (m.com[i1, 0] - j.landing[0])
+
+        distances = np.linspace(0.5, 1.0, scaled(6, 3))
+        naive, fixed = [], []
+        for d in distances:
+            jj = jl.plan_jump(rig, (float(d), 0.0), method="torque", n_samples=n_samples)
+            naive.append(naive_landing(jj) - d)
+            fixed.append(jj.landing[0] - d)
+        naive, fixed = np.array(naive), np.array(fixed)
+        fig, ax = plt.subplots(figsize=(6, 3))
+        ax.axhline(0, color="0.5", lw=1)
+        ax.plot(distances, 100 * naive, "o-", label="naive: planned v0 from the real takeoff")
+        ax.plot(distances, 100 * fixed, "s-", label="controller: thrust solved for the target")
+        ax.set_xlabel("target distance (m)"); ax.set_ylabel("landing x - target x (cm)")
+        ax.legend(fontsize=7)
+        plt.show()
+        print("naive errors (cm):", np.round(100 * naive, 1))
+        assert np.all(naive > 0.01) or np.all(naive < -0.01)       # one-sided
+        assert np.abs(fixed).max() < 0.01
+        """),
+        md("""
+        The other half of the seed's complaint, a *sideways* drift on a straight jump, cannot
+        happen here by construction: the 3D rig and its windup samples are mirror-symmetric,
+        so a straight jump lands with no lateral error.
+        """),
+        code("""
+        jump3 = jl.plan_jump(jl.humanoid_3d(), (0.8, 0.0, 0.0), method="torque",
+                             n_samples=scaled(128, 32))
+        print("lateral landing error:", jump3.landing[2], "m")
+        assert abs(jump3.landing[2]) < 1e-6
+        """),
+    ]
+    b.summary = [
+        "The torque controller runs path estimation, windup, thrust, in-air and landing, "
+        "each leaving its result on the Jump.",
+        "With few windup samples the chosen crouch varies with the seed; more samples pick "
+        "better, and the thrust refines the rest.",
+        "Planning the flight from the standing CoM biases a naive jump one way (long); "
+        "solving the push for the target from the real takeoff point removes it.",
+    ]
+    b.next_steps = [
+        "Plan with `form=\"seed\"` (the seed's τ = rF) and compare the windup depths.",
+        "Try a platform target `(0.8, 0.2)`: does the bias keep its sign?",
+        "Notebook 07 builds the energy-based jump.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 07 the energy-based jump
+# ==========================================================================================
+@book(7)
+def _nb07() -> Book:
+    b = Book(7, objectives=[
+        "derive the energy method's budget: elastic energy into kinetic and potential energy",
+        "plan an energy-based jump and read its windup, thrust and budget",
+        "compare the seed's budget (kinetic only) with the fuller one, and what the gap costs",
+        "calibrate the stiffness and compare the character's leg stiffness with people's",
+    ])
+    b.cells += [
+        md("""
+        ## 1. The budget
+
+        Energies sum without the vector bookkeeping torques need. The muscles store
+        $\\sum \\tfrac12 k \\Delta^2$ in the crouch; the takeoff needs $\\tfrac12 M |v_0|^2$. The
+        seed compares these two; but the legs also lift the CoM while they extend, so a fuller
+        budget adds $M g \\Delta h$:
+        """),
+        code("""
+        display(derivation(eq.elastic_energy, steps=False, k=80000.0, displacement=0.07))
+        display(derivation(eq.kinetic_energy, m=70.0, v=[2.4, 2.4525]))
+        display(derivation(eq.potential_energy, steps=False, m=70.0, h=0.25))
+        display(derivation(eq.required_elastic_energy, M=70.0, v0=[2.4, 2.4525], dh=0.25))
+        """),
+        Ex("07.1", "answer_07_1 = float(eq.kinetic_energy(70.0, [2.4, 2.4525]))"),
+        Ex("07.2", "answer_07_2 = float(eq.required_elastic_energy(70.0, [2.4, 2.4525], 0.25))"),
+        md("""
+        ## 2. An energy-based jump
+
+        The energy method samples crouches for one that stores at least the needed energy,
+        then extends the legs in the desired direction, accelerating the pelvis to the target
+        velocity at full extension within the windup time.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        n_samples = scaled(256, 48)
+        jump = jl.plan_jump(rig, (1.0, 0.0), method="energy", n_samples=n_samples)
+        print(jump.summary())
+        print()
+        print(jump.budget.table())
+        assert jump.budget.covers_kinetic and jump.landing_error < 0.01
+        """),
+        code("""
+        w = jump.windup
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        ok = np.isfinite(w.scores)
+        sc = ax.scatter(w.samples[ok, 0], w.samples[ok, 1], c=w.stored_energy[ok], s=10)
+        fig.colorbar(sc, label="stored elastic energy (J)")
+        ax.plot(*w.samples[w.chosen, :2], "r*", ms=15, label="chosen")
+        ax.set_xlabel("pelvis x (m)"); ax.set_ylabel("pelvis y (m)"); ax.legend(fontsize=7)
+        ax.set_title(f"windup by energy: needs {w.required:.0f} J")
+        plt.show()
+        assert w.stored_energy[w.chosen] >= w.required * (1 - 1e-6)
+        """),
+        md("""
+        ## 3. The seed's budget against the fuller one
+
+        With `energy_budget="kinetic"` (the seed) the crouch only has to store the kinetic
+        energy; with `"full"` it must also pay for the CoM's rise during the push. Move the
+        target and switch the budget: the bars are what the jump stores and spends, the
+        lines what each budget asks for.
+        """),
+        code("""
+        from jumplab.widgets.compare import budget_panel
+        budget = budget_panel(rig, x=1.0, budget="kinetic", n_samples=n_samples)
+        budget
+        """),
+        code("""
+        budget.set(x=1.0, budget="kinetic")
+        seed_run = dict(budget.result)
+        budget.set(budget="full")
+        full_run = dict(budget.result)
+        print(f"seed's budget: stores {seed_run['elastic']:.0f} J, crouch {seed_run['depth']:.3f} m")
+        print(f"fuller budget: stores {full_run['elastic']:.0f} J, crouch {full_run['depth']:.3f} m")
+        print(f"the seed's check leaves out M g dh = {seed_run['potential']:.0f} J")
+        assert full_run["elastic"] > seed_run["elastic"] and full_run["covers_full"]
+        assert full_run["depth"] >= seed_run["depth"]
+        budget.set(budget="kinetic")
+        """),
+        md("""
+        The seed's check passes crouches that are too shallow by exactly $M g \\Delta h$: a
+        real spring-legged body that stored only the kinetic energy would leave the ground
+        too slowly. The controller still lands on target because the thrust is solved for
+        the takeoff velocity; the fuller budget is what makes the crouch *physically* able
+        to provide it.
+
+        ## 4. Calibrating the stiffness, and the character against people
+
+        `jl.calibrate_stiffness` scales every muscle's k until the greatest takeoff speed sits
+        in the seed's range (3.13-3.84 m/s, notebook 02).
+        """),
+        code("""
+        cal = jl.calibrate_stiffness(rig, method="energy")
+        print(f"scale {cal.scale:.3f}: k = " +
+              ", ".join(f"{k} {v / 1000:.1f} kN/m" for k, v in cal.stiffness.items()))
+        print(f"greatest speed {cal.max_speed:.2f} m/s: long jump {cal.long_jump:.2f} m, "
+              f"vertical {cal.vertical_jump:.2f} m")
+        assert 3.12 <= cal.max_speed <= 3.85
+        """),
+        md("""
+        Leg stiffness, as measured in people (7-16 kN/m in hopping and running, Farley &
+        Gonzalez 1996), is the vertical force on the whole leg per metre it shortens. For the
+        character: plant the feet, lower the pelvis by h, and the secant stiffness of the
+        crouch is $2E/h^2$ with E the elastic energy stored (both legs together).
+        """),
+        code("""
+        from jumplab import ik
+        crig = cal.rig
+        pelvis = np.array(crig.root.offset, dtype=float)
+        drops = np.linspace(0.02, 0.25, 12)
+        p = np.repeat(pelvis[None], len(drops), 0)
+        p[:, 1] -= drops
+        planted = ik.plant_feet(crig, p)
+        E = jl.muscles.total_energy(crig, planted.angles)
+        k_leg = 2 * E / drops**2 / 2         # per leg
+        fig, ax = plt.subplots(figsize=(6, 3))
+        ax.plot(100 * drops, k_leg / 1000, "o-", label="character, per leg (secant)")
+        ax.axhspan(7, 16, color="C2", alpha=0.2, label="people, 7-16 kN/m")
+        ax.set_xlabel("crouch depth (cm)"); ax.set_ylabel("leg stiffness (kN/m)")
+        ax.legend(fontsize=7)
+        plt.show()
+        lo, hi = k_leg.min() / 1000, k_leg.max() / 1000
+        verdict = ("inside" if 7 <= lo and hi <= 16 else "overlapping" if lo <= 16 and hi >= 7
+                   else "outside")
+        print(f"per-leg secant stiffness {lo:.1f}-{hi:.1f} kN/m: {verdict} the human 7-16 kN/m")
+        assert planted.reached.all() and np.all(k_leg > 0) and np.all(np.isfinite(k_leg))
+        """),
+        md("""
+        A person's leg in hopping behaves close to one linear spring; the character's is a
+        chain of joint springs whose moment arms change with the bend (notebook 03), so its
+        secant stiffness changes with the crouch depth. The calibration sets only the
+        greatest takeoff speed, not the leg stiffness: matching both would need a second
+        constraint, on the anchor distances r.
+        """),
+        Ex("07.3", """
+            E_need = float(eq.required_elastic_energy(70.0, [2.4, 2.4525], 0.25))
+            answer_07_3 = 2 * E_need / (2 * 0.07**2)
+            """),
+    ]
+    b.summary = [
+        "The energy method compares stored elastic energy Σ ½kΔ² with the takeoff's needs.",
+        "The seed's budget counts only ½Mv²; the fuller one adds MgΔh for the CoM's rise "
+        "in the push, and needs a deeper crouch.",
+        "Calibration scales k to the seed's speed range; the character's leg stiffens as it "
+        "bends, unlike a person's near-linear leg.",
+    ]
+    b.next_steps = [
+        "Plan to a platform `(1.0, 0.3)` with both budgets and compare the crouch depths.",
+        "Calibrate to a person's vertical jump speed (about 2.8 m/s) and replan.",
+        "Notebook 08 puts the torque and energy methods side by side.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 08 torque against energy
+# ==========================================================================================
+@book(8)
+def _nb08() -> Book:
+    b = Book(8, objectives=[
+        "plan the same targets with both methods and compare landing error, compute time, "
+        "windup depth and energy used",
+        "measure how sensitive each method is to the stiffness k and the windup time",
+        "map the landing error over a grid of targets",
+        "drive one target with sliders and see both jumps at once",
+    ])
+    b.cells += [
+        md("""
+        ## 1. The same targets, both methods
+        """),
+        code("""
+        import time
+        from jumplab.widgets.compare import windup_depth
+        rig = jl.humanoid_2d()
+        n_samples = scaled(256, 32)
+        targets = [(0.4, 0.0), (0.8, 0.0), (0.6, 0.2), (0.8, -0.2)]
+        rows = ["| target | method | landing error (mm) | plan time (s) | windup depth (cm) | elastic (J) |",
+                "|---|---|---|---|---|---|"]
+        results = {}
+        for t in targets:
+            for method in ("torque", "energy"):
+                t0 = time.perf_counter()
+                j = jl.plan_jump(rig, t, method=method, n_samples=n_samples)
+                dt = time.perf_counter() - t0
+                results[t, method] = (j, dt)
+                rows.append(f"| {t} | {method} | {1000 * j.landing_error:.2f} | {dt:.3f} | "
+                            f"{100 * windup_depth(j.motion):.1f} | {j.budget.elastic:.0f} |")
+        display(Markdown("\\n".join(rows)))
+        assert all(j.landing_error < 0.05 for j, _ in results.values())
+        """),
+        md("""
+        The energy method looks for a crouch that stores what the takeoff needs; the torque
+        method looks for one whose torques give the needed acceleration and never looks at the
+        energy. Compare what each stores with what its takeoff uses:
+        """),
+        code("""
+        for (t, method), (j, _) in results.items():
+            b_ = j.budget
+            print(f"{str(t):12s} {method:6s}: stores {b_.elastic:7.1f} J, takeoff uses "
+                  f"{b_.required_full:6.1f} J (kinetic + potential): {b_.elastic / b_.required_full:5.1f}×")
+        """),
+        code("""
+        torque, energy = results[(0.8, 0.0), "torque"][0], results[(0.8, 0.0), "energy"][0]
+        fig, ax = plt.subplots(figsize=(7, 3))
+        for j, c in ((torque, "C0"), (energy, "C1")):
+            ax.plot(j.motion.com[:, 0], j.motion.com[:, 1], color=c, label=f"{j.method} CoM")
+            ax.plot(j.motion.root_position[:, 0], j.motion.root_position[:, 1], ":", color=c,
+                    label=f"{j.method} pelvis")
+        ax.plot(0.8, 0.0, "r*", ms=12); ax.set_aspect("equal"); ax.legend(fontsize=7)
+        ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
+        plt.show()
+        """),
+        Ex("08.1", """
+            answer_08_1 = "torque" if torque.landing_error <= energy.landing_error else "energy"
+            """, context="""
+            rig = jl.humanoid_2d()
+            torque = jl.plan_jump(rig, (0.8, 0.0), method="torque", n_samples=scaled(256, 32))
+            energy = jl.plan_jump(rig, (0.8, 0.0), method="energy", n_samples=scaled(256, 32))
+            """, check_args="torque=torque, energy=energy"),
+        Ex("08.2", """
+            answer_08_2 = torque.landing_error / max(energy.landing_error, 1e-12)
+            """, check_args="torque=torque, energy=energy"),
+        md("""
+        ## 2. Sensitivity to k and to the windup time
+
+        Both methods need constants: the muscle stiffness and the windup time. Scale every k,
+        or change the windup time, and replan. The panel keeps every setting you try on the
+        right.
+        """),
+        code("""
+        scales = [0.8, 1.0, 1.25] if quick() else [0.6, 0.8, 1.0, 1.25, 1.5, 2.0]
+        windups = [0.2, 0.3, 0.45] if quick() else [0.15, 0.2, 0.3, 0.45, 0.6]
+        sens_k = {m: [] for m in ("torque", "energy")}
+        sens_t = {m: [] for m in ("torque", "energy")}
+        for m in sens_k:
+            for s in scales:
+                try:
+                    sens_k[m].append(jl.plan_jump(rig.with_stiffness(s), (0.8, 0.0), method=m,
+                                                  n_samples=n_samples).landing_error)
+                except jl.JumpLabError:
+                    sens_k[m].append(np.nan)
+            for tw in windups:
+                try:
+                    sens_t[m].append(jl.plan_jump(rig, (0.8, 0.0), method=m, t_windup=tw,
+                                                  n_samples=n_samples).landing_error)
+                except jl.JumpLabError:
+                    sens_t[m].append(np.nan)
+        fig, ax = plt.subplots(1, 2, figsize=(10, 3))
+        for m, c in (("torque", "C0"), ("energy", "C1")):
+            ax[0].plot(scales, 1000 * np.array(sens_k[m]), "o-", color=c, label=m)
+            ax[1].plot(windups, 1000 * np.array(sens_t[m]), "o-", color=c, label=m)
+        ax[0].set_xlabel("stiffness × default"); ax[1].set_xlabel("windup time (s)")
+        for a in ax:
+            a.set_ylabel("landing error (mm)"); a.legend(fontsize=7)
+        plt.show()
+        assert np.isfinite(sens_k["energy"]).all()
+        """),
+        code("""
+        from jumplab.widgets.compare import sensitivity_panel
+        sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=0.8, n_samples=n_samples)
+        sens
+        """),
+        code("""
+        sens.set(k_scale=1.5)
+        assert np.isfinite(sens.result["energy_error"])
+        sens.set(k_scale=1.0)
+        """),
+        md("""
+        ## 3. Landing error over a grid of targets
+        """),
+        code("""
+        xs = np.linspace(0.3, 1.2, scaled(10, 4))
+        ys = np.linspace(-0.3, 0.3, scaled(7, 3))
+        maps = {m: np.full((len(ys), len(xs)), np.nan) for m in ("torque", "energy")}
+        for m in maps:
+            for i, y in enumerate(ys):
+                for j, x in enumerate(xs):
+                    try:
+                        maps[m][i, j] = jl.plan_jump(rig, (float(x), float(y)), method=m,
+                                                     n_samples=scaled(128, 16)).landing_error
+                    except jl.UnreachableTargetError:
+                        pass
+        fig, ax = plt.subplots(1, 2, figsize=(10, 3.2), sharey=True)
+        for a, m in zip(ax, maps):
+            im = a.pcolormesh(xs, ys, 1000 * maps[m], shading="nearest", cmap="magma_r")
+            fig.colorbar(im, ax=a, label="landing error (mm)")
+            a.set_title(m); a.set_xlabel("target x (m)")
+        ax[0].set_ylabel("target y (m)")
+        plt.show()
+        print("reachable share:", {m: float(np.isfinite(v).mean()) for m, v in maps.items()})
+        assert np.isfinite(maps["energy"]).any()
+        """),
+        md("""
+        ## 4. One target, both jumps
+        """),
+        code("""
+        from jumplab.widgets.compare import compare_panel
+        both = compare_panel(rig, x=0.8, y=0.0, n_samples=n_samples)
+        both
+        """),
+        code("""
+        both.set(x=0.6, y=0.1)
+        assert both.result["torque_error"] < 0.05 and both.result["energy_error"] < 0.05
+        both.set(x=0.8, y=0.0)
+        """),
+    ]
+    b.summary = [
+        "Both methods land on target; the thrust solve refines whatever the windup chose.",
+        "They differ in what they sample for (acceleration against energy), hence in windup "
+        "depth, stored energy and planning time.",
+        "The stiffness and the windup time change what is reachable and how deep the crouch is.",
+    ]
+    b.next_steps = [
+        "Repeat the grid with `form=\"seed\"` for the torque method.",
+        "Map the error for the 3D rig with targets to the side.",
+        "Notebook 09 shows the limitations of both.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 09 limitations
+# ==========================================================================================
+@book(9)
+def _nb09() -> Book:
+    b = Book(9, objectives=[
+        "see what per-frame keying can do that the controller cannot",
+        "see which constants the controller needs and how sensitive it is to them",
+        "see the missing upper body and the missing patella in the model",
+        "see what happens at the edges: unreachable targets and very short windups",
+    ])
+    b.cells += [
+        md("""
+        ## 1. Per-frame keying against the controller
+
+        An animator keying every frame can make the character hang at the top of a jump, as
+        cartoons do. The controller cannot: in the air the CoM is ballistic, so its energy and
+        horizontal momentum are conserved, and the flight is a parabola fixed at takeoff.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        n_samples = scaled(256, 32)
+        jump = jl.plan_jump(rig, (1.0, 0.0), method="energy", n_samples=n_samples)
+        m = jump.motion
+        air = np.array([s is jl.Stage.IN_AIR for s in m.stages])
+        E = eq.flight_energy(rig.mass, m.com[air], m.com_velocity[air])
+        px = eq.horizontal_momentum(rig.mass, m.com_velocity[air])
+        print(f"in the air: energy varies by {np.ptp(E):.2e} J, horizontal momentum by {np.ptp(px):.2e}")
+
+        # a keyed 'hang time' jump: the same start and end, but the CoM pauses at the top
+        t = np.linspace(0, 1, 60)
+        ease = t - 0.12 * np.sin(2 * np.pi * t)                  # slow in the middle
+        keyed_x = m.com[air][0, 0] + (m.com[air][-1, 0] - m.com[air][0, 0]) * ease
+        keyed_y = m.com[air][0, 1] + 4 * (m.com[air][:, 1].max() - m.com[air][0, 1]) * ease * (1 - ease)
+        fig, ax = plt.subplots(figsize=(6, 3))
+        ax.plot(m.com[air, 0], m.com[air, 1], "o", ms=3, label="controller (ballistic)")
+        ax.plot(keyed_x, keyed_y, "x", ms=4, label="keyed hang (evenly timed frames)")
+        ax.legend(fontsize=7); ax.set_aspect("equal"); plt.show()
+        dt = t[1] * jump.t_air
+        vx = np.gradient(keyed_x, dt)
+        print(f"the keyed jump's horizontal speed varies by {np.ptp(vx):.2f} m/s: no ballistic body does that")
+        assert np.ptp(E) < 1e-6 * E.mean() and np.ptp(px) < 1e-6 and np.ptp(vx) > 0.5
+        """),
+        md("""
+        ## 2. The constants it needs, and how sensitive it is
+
+        The controller needs the muscle stiffness, the anchor distances, the windup time, the
+        body's masses and g. Change one and what the character can reach changes with it.
+        """),
+        code("""
+        from jumplab.controller import max_takeoff_speed
+        from jumplab.controller.model import rig_model
+        cal = jl.calibrate_stiffness(rig, method="energy")     # the seed's range, notebook 07
+        scales = np.array([0.5, 0.75, 1.0, 1.5, 2.0])
+        v_energy = [max_takeoff_speed(rig_model(cal.rig.with_stiffness(s)), "energy")
+                    for s in scales]
+        reach = eq.max_flat_distance(np.array(v_energy))
+        for s, v, r in zip(scales, v_energy, reach):
+            print(f"calibrated k × {s:4.2f}: greatest speed {v:.2f} m/s, flat reach {r:.2f} m")
+        assert np.allclose(np.array(v_energy) / v_energy[2], np.sqrt(scales), rtol=1e-6)
+        """),
+        md("""
+        Reach grows like √k. The panel replans one target as you scale k, change the windup
+        time or move the target; watch which numbers move. The landing error hardly does,
+        because the thrust is solved for the target; the crouch depth follows k, and the
+        acceleration the seed's formula asks of the windup follows 1/t_windup.
+        """),
+        code("""
+        from jumplab.widgets.compare import sensitivity_panel
+        sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=1.0, n_samples=n_samples)
+        sens
+        """),
+        code("""
+        sens.set(k_scale=0.5, x=1.6)
+        print(sens.result["message"] or "reachable")
+        sens.set(k_scale=1.0, x=1.0)
+        assert np.isfinite(sens.result["energy_error"])
+        """),
+        md("""
+        ## 3. No upper body
+
+        The rig has a spine, a head and arms, but muscles only across the hips, knees and
+        ankles. The arms do not swing (people gain about a tenth of their jump from the arm
+        swing) and the upper body only leans for balance.
+        """),
+        code("""
+        muscled = {rig.dof_names[rig.dof_index(m.joints[1] + ".flex")] for m in rig.muscles}
+        unmuscled = [d for d in rig.dof_names if d not in muscled]
+        print("dofs with a muscle:", sorted(muscled))
+        print("dofs without:", unmuscled)
+        arms = [rig.dof_index(d) for d in rig.dof_names if d.startswith(("shoulder", "elbow"))]
+        print("arm angles move by", np.ptp(jump.motion.angles[:, arms], axis=0), "rad")
+        assert np.allclose(np.ptp(jump.motion.angles[:, arms], axis=0), 0.0)
+        """),
+        md("""
+        ## 4. No patella
+
+        The seed's muscle is a straight spring between its anchors; as the knee bends the
+        anchors come closer, so to extend the knee the spring must **push**. Real extensors
+        only pull: the quadriceps' tendon wraps over the kneecap (patella), which keeps its
+        line of action in front of the knee, so pulling extends it.
+        """),
+        code("""
+        from jumplab.widgets.muscles import muscle_geometry
+        fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+        for deg, c in ((0, "0.6"), (60, "C0"), (110, "C1")):
+            g = muscle_geometry(0.12, np.radians(deg))
+            ax[0].plot(*g["joints"].T, "-o", color=c, lw=2, label=f"{deg}°")
+            ax[0].plot(*g["anchors"].T, "-", color="C3")
+        ax[0].set_aspect("equal"); ax[0].legend(fontsize=7); ax[0].set_title("the spring (red) shortens")
+        knee = rig.muscles[[mm.name for mm in rig.muscles].index("knee_l")]
+        th = np.radians(np.arange(0, 121))
+        q = np.zeros((len(th), rig.n_dof)); q[:, rig.dof_index("knee_l.flex")] = th
+        F = jl.muscles.forces(rig, q)[:, [mm.name for mm in rig.muscles].index("knee_l")]
+        ax[1].plot(np.degrees(th), F / 1000)
+        ax[1].set_xlabel("knee flexion (deg)"); ax[1].set_ylabel("spring force (kN, + = pushing)")
+        plt.show()
+        assert np.all(F[1:] > 0)       # compressed: the model's knee muscle pushes
+        """),
+        md("""
+        ## 5. What breaks at the edges
+
+        **Unreachable targets** raise `UnreachableTargetError`, which says how far the
+        character can reach in that direction instead of returning a wrong jump:
+        """),
+        code("""
+        from jumplab.controller.model import rig_model
+        v_max = jl.controller.max_takeoff_speed(rig_model(rig), "energy")
+        too_far = 1.5 * float(eq.max_flat_distance(v_max))      # half as far again as it can
+        try:
+            jl.plan_jump(rig, (too_far, 0.0), method="energy")
+            raise AssertionError(f"a {too_far:.1f} m jump should be out of reach")
+        except jl.UnreachableTargetError as error:
+            err = error
+            print(err)
+        assert err.max_speed > 0 and err.farthest[0] < too_far
+        """),
+        Ex("09.1", "answer_09_1 = err.max_speed**2 / 9.81", context="""
+            from jumplab.controller.model import rig_model
+            rig = jl.humanoid_2d()
+            v_max = jl.controller.max_takeoff_speed(rig_model(rig), "energy")
+            try:
+                jl.plan_jump(rig, (1.5 * float(eq.max_flat_distance(v_max)), 0.0), method="energy")
+            except jl.UnreachableTargetError as error:
+                err = error
+            """, check_args="err=err"),
+        md("""
+        **Very short windups.** The seed's windup acceleration is $(v_0 - v_{initial})/t_{windup}$:
+        halve the windup time and the acceleration doubles. Nothing in the model limits how fast
+        the crouch itself may happen, so the controller plans even a 10 ms windup, a crouch of
+        a single frame at a speed no body has; only a windup time of zero or less is refused.
+        """),
+        code("""
+        v0 = jump.planned_velocity
+        for tw in (0.3, 0.1, 0.03, 0.01):
+            a = eq.windup_acceleration(v0, None, tw)
+            j = jl.plan_jump(rig, (1.0, 0.0), method="energy", t_windup=tw, n_samples=n_samples)
+            mw = j.motion
+            wind = np.array([s is jl.Stage.WINDUP for s in mw.stages])
+            drop = mw.root_position[0, 1] - mw.root_position[wind, 1].min()
+            print(f"t_windup = {tw:5.2f} s: seed's |a| = {np.linalg.norm(a):6.1f} m/s^2 "
+                  f"({np.linalg.norm(a) / 9.81:4.1f} g), {wind.sum():2d} windup frames, "
+                  f"crouch {100 * drop:.1f} cm at {drop / tw:.2f} m/s, "
+                  f"landing error {j.landing_error:.1e} m")
+        try:
+            jl.plan_jump(rig, (1.0, 0.0), t_windup=0.0)
+            raise AssertionError("a zero windup time should be refused")
+        except jl.JumpLabError as e:
+            print("t_windup = 0:", e)
+        """),
+        Ex("09.2", "answer_09_2 = 3.5 / 20.0"),
+    ]
+    b.summary = [
+        "In the air the controller's CoM is ballistic: no hang time or mid-air changes that "
+        "per-frame keying can give.",
+        "Reach scales as √k: the constants decide what is possible.",
+        "Only the legs have muscles; the straight-line knee muscle pushes, where a real one "
+        "pulls over the patella.",
+        "Unreachable targets and impossible windup times raise errors that say why.",
+    ]
+    b.next_steps = [
+        "Find the shortest windup time the controller accepts for a 1 m jump.",
+        "Give the arms a muscle in a copy of the rig and see whether the windup uses it.",
+        "Notebook 10 shows every way of seeing the jump.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 10 visualisation
+# ==========================================================================================
+@book(10)
+def _nb10() -> Book:
+    b = Book(10, objectives=[
+        "draw every visualisation of the seed (trails, ghosts, composites, frame strips, "
+        "animations, gizmos and handles) in 2D and in 3D",
+        "know when each one helps, with the seed's own judgements",
+    ])
+    b.cells += [
+        md("""
+        One drawing interface serves 2D and 3D: `jl.viz.make_scene(dim)` makes a scene and the
+        same calls draw on it. The pyvista backend (`backend="pyvista"`) renders the same
+        calls in 3D off screen; here we use matplotlib for both dimensions.
+        """),
+        code("""
+        from jumplab import viz
+        n_samples = scaled(256, 32)
+        jump2 = jl.plan_jump(jl.humanoid_2d(), (1.0, 0.0), method="energy", n_samples=n_samples)
+        jump3 = jl.plan_jump(jl.humanoid_3d(), (0.9, 0.0, 0.3), method="energy", n_samples=n_samples)
+
+        def pair(draw, title):
+            images = []
+            for j in (jump2, jump3):
+                scene = viz.make_scene(j.motion.dim, size=(420, 300))
+                box = viz.view.world_box(j.motion, j.target)
+                viz.view.draw_ground(scene, box)
+                draw(scene, j)
+                scene.fit(box)
+                images.append(scene.image())
+                scene.close()
+            fig, ax = plt.subplots(1, 2, figsize=(10, 3.4))
+            for a, im, d in zip(ax, images, ("2D", "3D")):
+                a.imshow(im); a.set_axis_off(); a.set_title(f"{title} ({d})")
+            plt.show()
+            return images
+        """),
+        md("""
+        ## Trails
+
+        Marker particles dropped at a joint at a fixed rate. The seed: questionably useful for
+        the windup and thrust, **good for tracing the in-air path**, and it shows IK twisting.
+        """),
+        code("""
+        imgs = pair(lambda s, j: viz.draw_trail(s, j.motion, com=True), "trails")
+        assert all(im.std() > 0 for im in imgs)
+        """),
+        Ex("10.1", 'answer_10_1 = "trails"'),
+        md("""
+        ## Ghosts
+
+        A copy of the whole character every few frames. Messy and busy, but it **shows issues
+        in timing and positioning**: bunched ghosts are slow frames, spread ones fast.
+        """),
+        code("""
+        imgs = pair(lambda s, j: viz.draw_ghosts(s, j.motion, every=6), "ghosts")
+        """),
+        Ex("10.2", 'answer_10_2 = "ghosts"'),
+        md("""
+        ## Composites
+
+        A few key frames composited into one picture, with similar strengths and weaknesses
+        to ghosts but less clutter.
+        """),
+        code("""
+        imgs = pair(lambda s, j: viz.draw_composite(s, j.motion), "composite")
+        """),
+        md("""
+        ## Frame sequences (strips), for print
+
+        Animated GIFs only work in digital formats; for print the seed uses sequences of
+        frames, which take space and make the reader glance between frames.
+        """),
+        code("""
+        display(viz.frame_sequence(jump2.motion, n=6, jump=jump2))
+        display(viz.frame_sequence(jump3.motion, n=6, jump=jump3))
+        """),
+        md("""
+        ## Animations
+
+        `viz.animate` returns a matplotlib animation (`.to_jshtml()` plays it in the notebook);
+        `viz.write_gif` writes a GIF.
+        """),
+        code("""
+        from IPython.display import HTML
+        anim = viz.animate(jump3.motion, jump=jump3, fps=scaled(30, 5), size=(420, 300))
+        HTML(anim.to_jshtml())
+        """),
+        Ex("10.3", """
+            answer_10_3 = sum(1 for s in jump2.motion.stages if s is jl.Stage.IN_AIR)
+            """, context="""
+            jump2 = jl.plan_jump(jl.humanoid_2d(), (1.0, 0.0), method="energy",
+                                 n_samples=scaled(256, 32))
+            """, check_args="jump=jump2"),
+        md("""
+        ## Gizmos
+
+        Unity's gizmos drew vectors and samples for debugging: here the CoM velocity and
+        acceleration, the muscle forces, the support polygon and the windup's sample cloud.
+        """),
+        code("""
+        def gizmos(s, j):
+            k = int(np.argmax([st is jl.Stage.THRUST for st in j.motion.stages])) + 2
+            viz.draw_character(s, j.motion, k)
+            viz.draw_vector(s, j.motion, k, "velocity")
+            viz.draw_vector(s, j.motion, k, "acceleration")
+            viz.draw_muscle_forces(s, j.motion, k)
+            viz.draw_support(s, j.motion, k)
+            viz.draw_windup_cloud(s, j.windup)
+            viz.draw_target(s, j.target)
+            viz.draw_path(s, j.path)
+        imgs = pair(gizmos, "gizmos")
+        """),
+        md("""
+        ## Handles
+
+        Unity's handles showed and edited the joint constraints. `draw_limits` draws each
+        joint's limits as an arc; `limit_editor` gives sliders that rebuild the rig with new
+        limits.
+        """),
+        code("""
+        imgs = pair(lambda s, j: (viz.draw_character(s, j.motion, 0),
+                                  viz.draw_limits(s, j.motion.rig)), "handles: joint limits")
+        editor = viz.limit_editor(jl.humanoid_2d(), dofs=["knee_l.flex", "hip_l.flex"])
+        editor.widget
+        """),
+        md("""
+        ## Which one when
+
+        | visualisation | good for | the seed's judgement |
+        |---|---|---|
+        | trails | the in-air path, IK twisting | questionable for windup and thrust |
+        | ghosts | timing and positioning | messy and busy |
+        | composites | a few key poses in one picture | like ghosts |
+        | frame strips | print | space-consuming, the eye must jump between frames |
+        | animations | screens, the whole motion | digital formats only |
+        | gizmos | vectors, samples, support: debugging | - |
+        | handles | joint limits, editing them | - |
+
+        Step through a jump with the frame panel to combine them:
+        """),
+        code("""
+        from jumplab.widgets.compare import frame_panel
+        frames = frame_panel(jump3)
+        frames
+        """),
+        code("""
+        frames.set(frame=jump3.motion.n_frames // 2)
+        assert frames.result["frame"] == jump3.motion.n_frames // 2
+        """),
+    ]
+    b.summary = [
+        "Trails trace flight; ghosts and composites show timing; strips are for print; "
+        "animations for screens; gizmos and handles for debugging and editing.",
+        "The same calls draw 2D and 3D scenes (matplotlib, or pyvista in 3D).",
+    ]
+    b.next_steps = [
+        "Draw a trail of the ankles (`joints=[\"ankle_l\", \"ankle_r\"]`) to see IK twisting.",
+        "Write a GIF of a jump with `viz.write_gif`.",
+        "Notebook 11 goes beyond the seed.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 11 beyond the seed
+# ==========================================================================================
+@book(11)
+def _nb11() -> Book:
+    b = Book(11, objectives=[
+        "plan a jump by its apex height (the seed's future work)",
+        "jump over an obstacle by changing the air time",
+        "export a jump as BVH for Blender, Maya or MotionBuilder",
+    ])
+    b.cells += [
+        md("""
+        ## 1. Jumping by apex height
+
+        Give the height of the CoM's apex above takeoff instead of the air time:
+        $v_{0y} = \\sqrt{2 g H}$, the air time is the later root of the flight to the landing
+        height, and the horizontal speed covers the distance in that time.
+        """),
+        code("""
+        display(derivation(eq.apex_vertical_speed, H=0.5))
+        display(derivation(eq.apex_air_time, steps=False, H=0.5, dy=0.0))
+        """),
+        Ex("11.1", "answer_11_1 = float(eq.apex_vertical_speed(0.5))"),
+        Ex("11.2", "answer_11_2 = float(eq.apex_air_time(0.5, 0.0))"),
+        code("""
+        rig = jl.humanoid_2d()
+        n_samples = scaled(256, 32)
+        heights = [0.25, 0.35, 0.45]
+        fig, ax = plt.subplots(figsize=(7, 3))
+        for H in heights:
+            j = jl.plan_jump(rig, (0.8, 0.0), method="energy", apex_height=H, n_samples=n_samples)
+            rise = j.motion.com[:, 1].max() - j.motion.com[0, 1]
+            ax.plot(j.motion.com[:, 0], j.motion.com[:, 1], label=f"H = {H} m (t_air {j.t_air:.2f} s)")
+            print(f"apex {H} m: air time {j.t_air:.3f} s, landing error {j.landing_error:.1e} m")
+            assert j.landing_error < 0.01
+        ax.set_aspect("equal"); ax.legend(fontsize=7); ax.set_xlabel("x (m)"); ax.set_ylabel("CoM y (m)")
+        plt.show()
+        """),
+        code("""
+        from jumplab.widgets.path import apex_panel
+        apex = apex_panel(dx=0.8, dy=0.0, H=0.35)
+        apex
+        """),
+        code("""
+        apex.set(H=0.6)
+        assert abs(apex.result["apex"] - 0.6) < 0.01
+        apex.set(H=0.35)
+        """),
+        md("""
+        ## 2. Jumping over an obstacle
+
+        The seed jumps over things "by changing times". On a flat jump of air time T the CoM
+        is $g T^2 u(1-u)/2$ above its takeoff height at the fraction u of the way, so an
+        obstacle of height h at u needs $T \\ge \\sqrt{2h / (g u (1-u))}$.
+        """),
+        code("""
+        from jumplab.widgets.path import obstacle_panel, clearance_air_time
+        hurdle = obstacle_panel(length=1.0, x_obstacle=0.5, height=0.3, t_air=0.45)
+        hurdle
+        """),
+        code("""
+        hurdle.set(t_air=hurdle.result["t_star"])
+        assert not hurdle.result["clears"]            # the least-speed flight hits it
+        hurdle.set(t_air=hurdle.result["t_min"] + 0.01)
+        assert hurdle.result["clears"]
+        """),
+        md("""
+        Plan the real jump with the clearing air time and check the CoM in its motion clears
+        the obstacle (here measured on the CoM, as the panel does):
+        """),
+        code("""
+        h_obstacle, x_obstacle, length = 0.3, 0.5, 1.0
+        T = clearance_air_time(length, x_obstacle, h_obstacle) * 1.02
+        j_low = jl.plan_jump(rig, (length, 0.0), method="energy", n_samples=n_samples)
+        try:
+            j_high = jl.plan_jump(rig, (length, 0.0), method="energy", t_air=T, n_samples=n_samples)
+        except jl.UnreachableTargetError as e:
+            print("out of reach with this air time:", e)
+            raise
+        def height_over(j):
+            m = j.motion
+            air = np.array([s is jl.Stage.IN_AIR for s in m.stages])
+            takeoff_y = m.com[np.argmax(air), 1]
+            x0 = m.com[np.argmax(air), 0]
+            return float(np.interp(x0 + x_obstacle, m.com[air, 0], m.com[air, 1]) - takeoff_y)
+        print(f"least-speed jump (t_air {j_low.t_air:.2f} s): CoM {height_over(j_low):.2f} m over takeoff at the obstacle")
+        print(f"clearing jump    (t_air {j_high.t_air:.2f} s): CoM {height_over(j_high):.2f} m")
+        assert height_over(j_high) >= h_obstacle - 0.01 > height_over(j_low)
+        """),
+        Ex("11.3", """
+            from jumplab.widgets.path import clearance_air_time
+            answer_11_3 = clearance_air_time(1.2, 0.6, 0.4)
+            """),
+        md("""
+        ## 3. Exporting to Blender as BVH
+
+        `jl.bvh.write_bvh` writes the motion as BVH (Y up, metres, three rotation channels
+        per joint in degrees, `{` on its own line, which Blender's line-based importer
+        needs). Reading it back gives the same joint positions.
+        """),
+        code("""
+        import tempfile, pathlib
+        out = pathlib.Path(tempfile.mkdtemp()) / "jump.bvh"
+        jl.bvh.write_bvh(j_high.motion, out)
+        text = out.read_text()
+        print("\\n".join(text.splitlines()[:12]))
+        print("...")
+        print("\\n".join(l for l in text.splitlines() if l.startswith(("MOTION", "Frames", "Frame Time"))))
+        back = jl.bvh.read_bvh(out)
+        frame_time = float([l for l in text.splitlines() if l.startswith("Frame Time")][0].split()[-1])
+        assert abs(frame_time - 1 / j_high.motion.fps) < 1e-6
+        """),
+        md("""
+        In Blender: *File → Import → Motion Capture (.bvh)*, scale 1, forward -Z or X to taste,
+        up Y.
+        """),
+        Ex("11.4", "answer_11_4 = 1 / 60"),
+    ]
+    b.summary = [
+        "By apex height: v0y = sqrt(2gH), air time the later root; the controller takes "
+        "`apex_height=`.",
+        "An obstacle of height h at fraction u of a flat jump needs T ≥ sqrt(2h/(g u (1-u))).",
+        "`jl.bvh.write_bvh` exports any jump for Blender, Maya or MotionBuilder.",
+    ]
+    b.next_steps = [
+        "Plan a 3D jump over an obstacle to the side and export it.",
+        "Add a flip: what would the in-air stage need that it does not have?",
+        "Back to [00 start here](00-start-here.ipynb) for the contents.",
+    ]
+    return b
+
+
+# ==========================================================================================
+def build(numbers: list[int] | None = None) -> list[Path]:
+    """Write the notebooks ``numbers`` (all by default); return the paths written."""
+    written = []
+    for n in sorted(numbers or BOOKS):
+        if n not in BOOKS:
+            raise SystemExit(f"no notebook {n:02d} here (known: {sorted(BOOKS)})")
+        b = BOOKS[n]()
+        path = NOTEBOOKS_DIR / f"{b.stem}.ipynb"
+        _write(b.student_cells(), path)
+        written.append(path)
+        if any(isinstance(c, Ex) for c in b.cells):
+            spath = SOLUTIONS_DIR / f"{b.stem}-solutions.ipynb"
+            _write(b.solution_cells(), spath)
+            written.append(spath)
+    return written
+
+
+def main(argv: list[str]) -> int:
+    numbers = [int(a) for a in argv] or None
+    for p in build(numbers):
+        print(f"wrote {p.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

@@ -51,9 +51,13 @@ WINTER: dict[str, dict[str, float]] = {
     },
 }
 
-#: Provisional muscle stiffness per joint, N/m, for the 1.75 m / 70 kg character (scaled by
-#: ``(mass / 70) / (height / 1.75)`` for other bodies). Calibrated by the controller.
-DEFAULT_STIFFNESS: dict[str, float] = {"hip": 619148.0, "knee": 825543.0, "ankle": 412773.0}
+#: Muscle stiffness per joint, N/m, for the 1.75 m / 70 kg character (scaled by
+#: ``(mass / 70) / (height / 1.75)`` for other bodies). These are the output of
+#: ``jumplab.calibrate_stiffness(rig, method="energy")``: the elastic energy of the deepest
+#: crouch gives a takeoff speed of 3.48 m/s, the middle of the seed's range (long jump
+#: 1-1.5 m, vertical 0.5-0.75 m). The torque method runs the same springs through
+#: ``jumplab.controller.model.TORQUE_METHOD_GAIN`` (see there).
+DEFAULT_STIFFNESS: dict[str, float] = {"hip": 36698.0, "knee": 48931.0, "ankle": 24466.0}
 
 _HEEL_BEHIND_ANKLE = 0.22  # heel lies this fraction of the foot length behind the ankle
 _BALL_AHEAD_OF_ANKLE = 0.50  # ball of the foot (toe joint) this fraction ahead of the ankle

@@ -1,0 +1,474 @@
+"""``plan_jump``: the five stages of a jump as an explicit state machine.
+
+PATH_ESTIMATION -> WINDUP -> THRUST -> IN_AIR -> LANDING, each a function with a typed result
+(:mod:`.path`, :mod:`.windup`, :mod:`.thrust`, :mod:`.flight`, :mod:`.landing`); the machine
+moves only through :func:`jumplab.stages.advance`. The result is a :class:`Jump` with every
+frame of the motion.
+
+>>> import jumplab as jl
+>>> jump = jl.plan_jump(jl.humanoid_2d(), (0.8, 0.0), n_samples=16)
+>>> jump.method, bool(jump.landing_error < 1e-3), jump.motion.stages[0].label
+('energy', True, 'windup')
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..config import scaled
+from ..errors import JumpLabError, UnreachableTargetError
+from ..motion import Motion
+from ..stages import Stage, advance
+from . import flight as fl
+from . import landing as ld
+from . import windup as wu
+from .budget import EnergyBudget
+from .model import method_rig, rig_model, support_centroid
+from .path import PathEstimate, check_positive, check_vector, estimate_path
+from .reach import check_reach, farthest_reachable, max_takeoff_speed
+from .thrust import ThrustResult, solve_thrust
+
+__all__ = ["plan_jump", "Jump", "METHODS", "DEFAULT_T_WINDUP", "DEFAULT_SAMPLES"]
+
+#: The controller's two methods.
+METHODS = ("energy", "torque")
+#: Windup time, s, when none is given.
+DEFAULT_T_WINDUP = 0.3
+#: Windup samples when none is given (fewer under JUMPLAB_QUICK).
+DEFAULT_SAMPLES = scaled(256, 32)
+
+
+@dataclass(frozen=True)
+class Jump:
+    """A planned jump: every stage's result and the motion.
+
+    Attributes
+    ----------
+    target : ndarray, shape (dim,)
+    landing : ndarray, shape (dim,)
+        Support-polygon centroid at touchdown.
+    landing_error : float
+        |landing - target|, m.
+    takeoff_velocity : ndarray, shape (dim,)
+        CoM velocity at takeoff (the thrust's result).
+    planned_velocity : ndarray, shape (dim,)
+        The path estimate's takeoff velocity.
+    t_air, t_windup, t_thrust : float
+        Actual air time, windup time and push duration, s.
+    method : str
+    motion : Motion
+    balanced : bool
+        Ends standing with the CoM over the support polygon.
+    windup : WindupResult
+    budget : EnergyBudget
+    path : ndarray, shape (k, dim)
+        Predicted CoM path (the path estimate).
+    estimate : PathEstimate
+    thrust : ThrustResult
+    flight : FlightResult
+    landed : LandingResult
+    max_speed : float
+        The rig's greatest takeoff speed for this method, m/s.
+    stages : tuple of Stage
+        The stages the state machine went through, in order.
+    yaw : float
+        Turn toward the target (``face_target``), rad about +y.
+    """
+
+    target: np.ndarray
+    landing: np.ndarray
+    landing_error: float
+    takeoff_velocity: np.ndarray
+    planned_velocity: np.ndarray
+    t_air: float
+    t_windup: float
+    t_thrust: float
+    method: str
+    motion: Motion
+    balanced: bool
+    windup: wu.WindupResult
+    budget: EnergyBudget
+    path: np.ndarray
+    estimate: PathEstimate
+    thrust: ThrustResult
+    flight: fl.FlightResult
+    landed: ld.LandingResult
+    max_speed: float
+    stages: tuple
+    yaw: float = 0.0
+    options: dict = field(default_factory=dict)
+
+    @property
+    def dim(self) -> int:
+        """2 or 3."""
+        return int(self.target.shape[0])
+
+    @property
+    def t_takeoff(self) -> float:
+        """Time of takeoff in the motion, s."""
+        return self.t_windup + self.t_thrust
+
+    @property
+    def t_touchdown(self) -> float:
+        """Time of touchdown in the motion, s."""
+        return self.t_takeoff + self.t_air
+
+    def summary(self) -> str:
+        """A text table of the jump."""
+        f = lambda v: "(" + ", ".join(f"{x:.3f}" for x in np.atleast_1d(v)) + ")"  # noqa: E731
+        rows = [
+            ("method", self.method),
+            ("target", f(self.target)),
+            ("landing", f(self.landing)),
+            ("landing error", f"{self.landing_error * 1000:.3f} mm"),
+            ("planned takeoff velocity", f(self.planned_velocity)),
+            ("takeoff velocity", f(self.takeoff_velocity)),
+            ("takeoff speed / max", f"{np.linalg.norm(self.takeoff_velocity):.3f} / "
+                                    f"{self.max_speed:.3f} m/s"),
+            ("air time", f"{self.t_air:.3f} s ({self.estimate.t_air_source}, planned "
+                         f"{self.estimate.t_air:.3f} s)"),
+            ("windup / thrust time", f"{self.t_windup:.3f} s / {self.t_thrust:.3f} s"),
+            ("windup pelvis", f(self.windup.pelvis)),
+            ("trunk lean", f"{np.degrees(self.windup.lean):.1f} deg"),
+            ("samples (feasible)", f"{self.windup.samples.shape[0]} "
+                                   f"({int(self.windup.feasible.sum())})"),
+            ("thrust Newton steps", f"{self.thrust.iterations} (residual "
+                                    f"{self.thrust.residual:.2e} m/s)"),
+            ("elastic energy", f"{self.budget.elastic:.1f} J"),
+            ("kinetic / +potential", f"{self.budget.kinetic:.1f} J / "
+                                     f"{self.budget.required_full:.1f} J"),
+            ("landing crouch depth", f"{self.landed.depth:.3f} m"),
+            ("balanced at the end", str(self.balanced)),
+            ("frames", f"{self.motion.n_frames} at {self.motion.fps:g} fps"),
+        ]
+        w = max(len(a) for a, _ in rows)
+        return "\n".join(f"{a:<{w}}  {b}" for a, b in rows)
+
+
+def _validate(rig, target, method, t_air, apex_height, t_windup, n_samples, fps, seed, g,
+              face_target, budget):
+    if method not in METHODS:
+        raise JumpLabError(f"method must be one of {METHODS}, got {method!r}")
+    if budget not in ("kinetic", "full"):
+        raise JumpLabError(f"energy budget must be 'kinetic' or 'full', got {budget!r}")
+    tgt = check_vector("target", target, rig.dim)
+    if t_air is not None and apex_height is not None:
+        raise JumpLabError(
+            f"give t_air or apex_height, not both (got t_air={t_air!r}, "
+            f"apex_height={apex_height!r})")
+    if t_air is not None:
+        check_positive("t_air", t_air)
+        if float(t_air) > 10.0:
+            raise JumpLabError(f"t_air must be at most 10 s, got {t_air!r}")
+    if apex_height is not None:
+        check_positive("apex_height", apex_height, "m")
+    tw = DEFAULT_T_WINDUP if t_windup is None else check_positive("t_windup", t_windup)
+    if tw > 10.0:
+        raise JumpLabError(f"t_windup must be at most 10 s, got {t_windup!r}")
+    if n_samples is None:
+        n = DEFAULT_SAMPLES
+    else:
+        if isinstance(n_samples, bool) or not float(n_samples).is_integer():
+            raise JumpLabError(f"n_samples must be a whole number >= 1, got {n_samples!r}")
+        n = int(n_samples)
+        if n < 1:
+            raise JumpLabError(f"n_samples must be >= 1, got {n_samples!r}")
+        if n > 1_000_000:
+            raise JumpLabError(f"n_samples must be at most 1000000, got {n_samples!r}")
+    fps = check_positive("fps", fps, "frames/s")
+    if fps > 10000:
+        raise JumpLabError(f"fps must be at most 10000, got {fps!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise JumpLabError(f"seed must be an integer, got {seed!r}")
+    check_positive("g", g, "m/s^2")
+    if face_target and rig.dim != 3:
+        raise JumpLabError("face_target needs a 3D rig: a 2D character cannot turn around")
+    return tgt, tw, n, fps
+
+
+def _yaw_matrix(psi: float) -> np.ndarray:
+    c, s = np.cos(psi), np.sin(psi)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def plan_jump(
+    rig,
+    target,
+    *,
+    method: str = "energy",
+    t_air: float | None = None,
+    apex_height: float | None = None,
+    t_windup: float | None = None,
+    initial_velocity=None,
+    n_samples: int | None = None,
+    seed: int = 0,
+    fps: float = 60.0,
+    face_target: bool = False,
+    g: float = 9.81,
+    form: str = "true",
+    inertia: str = "supported",
+    energy_budget: str = "kinetic",
+) -> Jump:
+    """Plan a jump of ``rig`` that lands its feet on ``target``.
+
+    Parameters
+    ----------
+    rig : Rig
+        2D or 3D character standing at rest, feet centred on the origin, facing +x.
+    target : array_like, shape (dim,)
+        Ground point for the support-polygon centroid at touchdown; y is the ground height
+        there (platforms y > 0, drops y < 0).
+    method : ``"energy"`` or ``"torque"``
+    t_air : float, optional
+        Air time, s. Default: the least-speed air time t*.
+    apex_height : float, optional
+        CoM apex above the takeoff CoM, m (instead of ``t_air``).
+    t_windup : float, optional
+        Windup time, s (default :data:`DEFAULT_T_WINDUP`): the crouch's duration and the
+        seed's windup acceleration (v0 - v_initial) / t_windup.
+    initial_velocity : array_like, shape (dim,), optional
+        CoM velocity when the push starts (a moving start), m/s.
+    n_samples : int, optional
+        Windup samples (default :data:`DEFAULT_SAMPLES`), >= 1.
+    seed : int
+        Seed of the windup sampling.
+    fps : float
+        Frame rate of the motion.
+    face_target : bool
+        3D only: turn (yaw about +y) during the windup to face the target; otherwise the
+        character jumps in any direction without turning.
+    g : float
+        Gravitational acceleration, m/s².
+    form : ``"true"`` or ``"seed"``
+        Muscle torque form for the torque method.
+    inertia : ``"supported"`` or ``"limb"``
+        Reading of the seed's I = m r² (see :mod:`jumplab.controller.model`).
+    energy_budget : ``"kinetic"`` or ``"full"``
+        What the energy method's crouch must store: ½ M v² (the seed) or also M g Δh.
+
+    Returns
+    -------
+    Jump
+
+    Raises
+    ------
+    JumpLabError
+        Bad input (the message names the value and the limit).
+    UnreachableTargetError
+        The target needs more takeoff speed than the rig's muscles give; the error names the
+        farthest reachable point in that direction.
+    """
+    tgt, tw, n, fps = _validate(rig, target, method, t_air, apex_height, t_windup, n_samples,
+                                fps, seed, g, face_target, energy_budget)
+    model = rig_model(method_rig(rig, method))
+    dim = rig.dim
+    yaw = 0.0
+    local = tgt.copy()
+    vi = None if initial_velocity is None else check_vector("initial_velocity",
+                                                            initial_velocity, dim)
+    if face_target and np.hypot(tgt[0], tgt[2]) > 1e-12:
+        yaw = float(np.arctan2(-tgt[2], tgt[0]))
+        rot = _yaw_matrix(yaw)
+        local = rot.T @ tgt
+        if vi is not None:
+            vi = rot.T @ vi
+    opts = dict(form=form, inertia=inertia)
+
+    # ---------------------------------------------------------------- 1. path estimation
+    stage = Stage.PATH_ESTIMATION
+    visited = [stage]
+    path = estimate_path(model.standing_com, local, model.landing_offset, t_air=t_air,
+                         apex_height=apex_height, t_windup=tw, initial_velocity=vi, g=g)
+    v_max = max_takeoff_speed(model, method, budget=energy_budget, **opts)
+    check_reach(path, v_max, t_air=t_air, apex_height=apex_height, method=method)
+
+    # ---------------------------------------------------------------- 2. windup
+    stage = advance(stage, Stage.WINDUP)
+    visited.append(stage)
+    win = wu.choose_windup(model, path, method=method, n_samples=n, seed=int(seed),
+                           budget=energy_budget, **opts)
+    if method == "energy":
+        dv = path.v0 - path.v_initial
+        needed = 0.5 * model.mass * float(dv @ dv)
+        if energy_budget == "full":
+            needed += model.mass * g * max(model.extended_height - win.pelvis[1], 0.0)
+        height, lean, stored = wu.energy_depth(model, win.pelvis, needed)
+        pelvis = win.pelvis.copy()
+        pelvis[1] = height
+        if stored < needed:
+            # the chosen sample's ground position cannot crouch deep enough: crouch above the
+            # standing pelvis, where the rig's greatest takeoff speed was measured
+            pelvis = model.standing_pelvis.copy()
+            height, lean, stored = wu.energy_depth(model, pelvis, needed)
+            pelvis[1] = height
+        if stored < needed * (1.0 - 1e-9):
+            raise UnreachableTargetError(
+                tgt, farthest_reachable(model.standing_com, tgt, v_max, g=g), v_max,
+                f"the deepest balanced crouch stores {stored:.1f} J of the {needed:.1f} J "
+                "this jump needs",
+            )
+    else:
+        def torque_start(ground):
+            start = ground.copy()
+            _, lean0, _ = wu._pose_at(model, start[None])
+            start[1] = wu.torque_depth(model, path, start, float(lean0[0]), path.v0,
+                                       float(np.linalg.norm(path.v0)), **opts)
+            _, lean_a, _ = wu._pose_at(model, start[None])
+            return start, float(lean_a[0])
+
+        pelvis, lean = torque_start(win.pelvis)
+
+    # ---------------------------------------------------------------- 3. thrust
+    stage = advance(stage, Stage.THRUST)
+    visited.append(stage)
+    if method == "energy":
+        try:
+            thr = solve_thrust(model, path, pelvis, lean, method="energy",
+                               takeoff_speed=path.speed, **opts)
+        except JumpLabError:
+            # no feasible uniform push from this crouch (a joint limit clips the line):
+            # crouch above the standing pelvis instead, as deep as the energy needs
+            ground = model.standing_pelvis.copy()
+            height, lean, stored = wu.energy_depth(model, ground, needed)
+            pelvis = ground
+            pelvis[1] = min(height, 0.5 * (model.crouch_low + model.extended_height))
+            _, lean_a, _ = wu._pose_at(model, pelvis[None])
+            lean = float(lean_a[0])
+            thr = solve_thrust(model, path, pelvis, lean, method="energy",
+                               takeoff_speed=path.speed, **opts)
+    else:
+        try:
+            thr = solve_thrust(model, path, pelvis, lean, method="torque", **opts)
+        except JumpLabError:
+            # the chosen sample's ground position admits no push in this direction (a joint
+            # limit clips the line): push from above the standing pelvis, where the rig's
+            # greatest takeoff speed was measured
+            ground = model.standing_pelvis.copy()
+            pelvis, lean = torque_start(ground)
+            thr = solve_thrust(model, path, pelvis, lean, method="torque", **opts)
+        if thr.residual > 1e-4:
+            alt_pelvis, alt_lean = torque_start(model.standing_pelvis.copy())
+            try:
+                alt = solve_thrust(model, path, alt_pelvis, alt_lean, method="torque", **opts)
+                if alt.residual < thr.residual:
+                    thr, lean = alt, alt_lean
+            except JumpLabError:
+                pass
+    if thr.residual > 1e-3:
+        raise JumpLabError(
+            f"the {method} thrust did not converge for target {tgt.tolist()}: its takeoff "
+            f"velocity is off by {thr.residual:.3g} m/s after {thr.iterations} Newton steps "
+            "(limit 1e-3 m/s)"
+        )
+    pelvis = thr.pelvis0
+    q_w = thr.table.angles[0, :1]
+    stored = float(_total_energy(rig, q_w[0]))
+    win = win.replace(pelvis=pelvis, lean=float(lean), angles=q_w[0],
+                      root_rotation=model.rotation(np.array([lean]))[0], elastic_energy=stored)
+
+    # ---------------------------------------------------------------- 4. in-air
+    stage = advance(stage, Stage.IN_AIR)
+    visited.append(stage)
+    t_takeoff = tw + thr.t_thrust
+    dt = 1.0 / fps
+    est_air = fl.touchdown_time(float(thr.takeoff_com[1]), float(thr.takeoff_velocity[1]),
+                                float(model.landing_offset[1]), float(local[1]), g)
+    t_end = t_takeoff + est_air + ld.settle_time()
+    n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
+    if n_frames > 200_000:
+        raise JumpLabError(f"the motion would have {n_frames} frames (limit 200000); lower fps")
+    times = np.arange(n_frames) * dt
+    q_to = thr.table.angles[0, -1]
+    r_to = model.rotation(np.array([thr.lean]))[0]
+    q_land = model.rest_angles
+    r_land = model.rotation(np.array([0.0]))[0]
+    fly = fl.fly(rig, thr.takeoff_com, thr.takeoff_velocity, (q_to, r_to), (q_land, r_land),
+                 model.landing_offset, float(local[1]), times - t_takeoff, g=g,
+                 centroid=support_centroid)
+
+    # ---------------------------------------------------------------- 5. landing
+    stage = advance(stage, Stage.LANDING)
+    visited.append(stage)
+    t_td = t_takeoff + fly.t_air
+    land_times = times[times >= t_td] - t_td
+    landed = ld.land(model, fly.touchdown_root, fly.touchdown_velocity, fly.landing,
+                     land_times)
+
+    # ---------------------------------------------------------------- motion
+    w_sel = times < tw
+    t_sel = (times >= tw) & (times < t_takeoff)
+    a_sel = (times >= t_takeoff) & (times < t_td)
+    l_sel = times >= t_td
+    ang = np.empty((n_frames, rig.n_dof))
+    root = np.empty((n_frames, dim))
+    rot = np.empty((n_frames,) if dim == 2 else (n_frames, 3))
+    stages = np.empty(n_frames, dtype=object)
+    if w_sel.any():
+        p_w, _, q_wf, r_wf = wu.windup_frames(model, pelvis, lean, tw, times[w_sel])
+        ang[w_sel], root[w_sel], rot[w_sel] = q_wf, p_w, r_wf
+        stages[w_sel] = Stage.WINDUP
+    if t_sel.any():
+        p_t, q_t, r_t = thr.pose_at(model, times[t_sel] - tw)
+        ang[t_sel], root[t_sel], rot[t_sel] = q_t, p_t, r_t
+        stages[t_sel] = Stage.THRUST
+    if a_sel.any():
+        ang[a_sel], root[a_sel], rot[a_sel] = fly.angles, fly.root_position, fly.root_rotation
+        stages[a_sel] = Stage.IN_AIR
+    if l_sel.any():
+        ang[l_sel], root[l_sel], rot[l_sel] = landed.angles, landed.pelvis, landed.root_rotation
+        stages[l_sel] = Stage.LANDING
+    if yaw != 0.0:
+        root, rot = _apply_yaw(root, rot, yaw, times, tw)
+    motion = Motion.from_angles(rig, times, tuple(stages), ang, root, rot, fps=fps)
+    if a_sel.any():
+        vel = motion.com_velocity.copy()
+        acc = motion.com_acceleration.copy()
+        v_air = fly.com_velocity
+        if yaw != 0.0:
+            v_air = v_air @ _yaw_matrix(yaw).T
+        vel[a_sel] = v_air
+        acc[a_sel] = path.gravity
+        motion = motion.replace(com_velocity=vel, com_acceleration=acc)
+
+    # ---------------------------------------------------------------- results
+    def world(v):
+        return _yaw_matrix(yaw) @ v if yaw != 0.0 else np.asarray(v, float)
+
+    landing = world(fly.landing)
+    rise = float(thr.takeoff_com[1] - thr.table.com[0, 0, 1])
+    budget = EnergyBudget.from_takeoff(elastic=stored, mass=model.mass,
+                                       velocity=thr.takeoff_velocity, rise=rise, g=g,
+                                       v_initial=path.v_initial if vi is not None else None,
+                                       remaining=float(_total_energy(rig, q_to)))
+    return Jump(
+        target=tgt, landing=landing, landing_error=float(np.linalg.norm(landing - tgt)),
+        takeoff_velocity=world(thr.takeoff_velocity), planned_velocity=world(path.v0),
+        t_air=float(fly.t_air), t_windup=float(tw), t_thrust=float(thr.t_thrust),
+        method=method, motion=motion, balanced=bool(landed.balanced), windup=win,
+        budget=budget, path=np.array([world(p) for p in path.path()]), estimate=path,
+        thrust=thr, flight=fly, landed=landed, max_speed=float(v_max),
+        stages=tuple(visited), yaw=yaw,
+        options={"seed": int(seed), "n_samples": n, "fps": fps, **opts,
+                 "energy_budget": energy_budget},
+    )
+
+
+def _total_energy(rig, q):
+    from .. import muscles as mus
+
+    return mus.total_energy(rig, q)
+
+
+def _apply_yaw(root, rot, yaw, times, tw):
+    """Turn the whole motion by ``yaw`` about +y through the origin, ramping the turn in over
+    the windup (the feet pivot in place)."""
+    from scipy.spatial.transform import Rotation
+
+    w = fl.smoothstep(times / max(tw, 1e-9))
+    psi = w * yaw
+    r_yaw = Rotation.from_rotvec(np.stack([np.zeros_like(psi), psi, np.zeros_like(psi)], -1))
+    root = r_yaw.apply(root)
+    rot = (r_yaw * Rotation.from_rotvec(rot)).as_rotvec()
+    return root, rot

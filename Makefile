@@ -5,9 +5,10 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 
-export MPLBACKEND := Agg
+# off-screen rendering for every command; tests and figures also draw without a display
 export VTK_DEFAULT_OPENGL_WINDOW := vtkEGLRenderWindow
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+HEADLESS := MPLBACKEND=Agg
 
 .PHONY: setup test unit notebooks lab figures bench lint clean strip
 
@@ -23,10 +24,10 @@ $(STAMP): pyproject.toml constraints.txt
 test: unit notebooks
 
 unit: $(STAMP)
-	JUMPLAB_QUICK=1 $(PY) -m pytest -n $(JOBS) --dist loadscope tests jumplab
+	$(HEADLESS) JUMPLAB_QUICK=1 $(PY) -m pytest -n $(JOBS) --dist loadscope tests jumplab
 
 notebooks: $(STAMP)
-	JUMPLAB_QUICK=1 $(PY) -m pytest -p no:doctest -o addopts= -o filterwarnings= \
+	$(HEADLESS) JUMPLAB_QUICK=1 $(PY) -m pytest -o addopts= -o filterwarnings= \
 	  -n $(JOBS) --dist loadscope --nbval-lax --nbval-current-env notebooks
 
 ## make lab: the same set-up, then JupyterLab on notebooks/
@@ -35,17 +36,17 @@ lab: $(STAMP)
 
 ## make figures: regenerate every figure in figures/
 figures: $(STAMP)
-	$(PY) -m jumplab figures --out figures
+	$(HEADLESS) $(PY) -m jumplab figures --out figures
 
 ## make bench: print the benchmark tables
 bench: $(STAMP)
-	$(PY) -m benchmarks
+	$(HEADLESS) $(PY) -m benchmarks
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check jumplab tests benchmarks
 
 strip: $(STAMP)
-	$(PY) tools/strip_notebooks.py notebooks/*.ipynb
+	$(PY) tools/strip_notebooks.py notebooks/*.ipynb notebooks/solutions/*.ipynb
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info

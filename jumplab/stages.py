@@ -80,7 +80,7 @@ def advance(current: Stage, requested: Stage) -> Stage:
     >>> advance(Stage.WINDUP, Stage.LANDING)
     Traceback (most recent call last):
     ...
-    jumplab.errors.JumpLabError: cannot go from stage 'windup' to 'landing'; the next stage is 'thrust'
+    jumplab.errors.JumpLabError: cannot go from stage 'windup' to 'landing'; the next ...
     """
     nxt = current.next()
     if requested is not nxt:

@@ -713,8 +713,7 @@ def _nb04() -> Book:
         (notebook 09).
         """),
         code("""
-        from jumplab.controller.model import rig_model
-        v_char = jl.controller.max_takeoff_speed(rig_model(jl.humanoid_2d()), "torque")
+        v_char = jl.controller.max_takeoff_speed(jl.humanoid_2d(), "torque")
         print(f"the default character's greatest takeoff speed (torque method): {v_char:.2f} m/s")
         print(f"flat reach {float(eq.max_flat_distance(v_char)):.2f} m, "
               f"vertical reach {float(eq.max_vertical_height(v_char)):.2f} m")

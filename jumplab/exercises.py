@@ -292,6 +292,63 @@ _add(Exercise(
     mistakes=((lambda: np.sqrt(1.0 / G), "You seem to have dropped the 2 in sqrt(2 |Δ| / g)."),),
 ))
 
+# -- 01 skeleton -----------------------------------------------------------------------------
+_THIGH = 0.245 * 1.75   # Winter's thigh fraction of the default 1.75 m height
+_KNEE_DROP = 0.10
+
+
+def _crouch_com_drop(rig: Any, drop: float = 0.20) -> tuple[float, float]:
+    """(standing CoM height, crouched CoM height) for the pelvis lowered ``drop`` m."""
+    from .ik import plant_feet
+
+    pelvis = np.asarray(rig.root.offset, dtype=float).copy()
+    pelvis[1] -= drop
+    planted = plant_feet(rig, pelvis[None])
+    if not planted.reached[0]:
+        raise JumpLabError(f"the pelvis cannot be lowered {drop} m with the feet planted")
+    return (float(rig.com()[1]), float(rig.com(planted.angles[0], pelvis)[1]))
+
+
+_add(Exercise(
+    key="01.1", title="Lift the knee",
+    prompt="The default rig's thigh is 0.245 × 1.75 m long (measure it with `rig.fk()`). "
+           "Which hip flexion angle, in degrees, lifts the left knee to **10 cm below the "
+           "hip**, with the knee straight? Check your angle with forward kinematics.",
+    kind="number", unit="deg", rtol=0.003,
+    expected=lambda: np.degrees(np.arccos(_KNEE_DROP / _THIGH)),
+    hint="At θ = 0 the thigh hangs straight down, so the knee is l cos θ below the hip "
+         "(l the thigh length). Solve l cos θ = 0.10 m for θ.",
+    mistakes=(
+        (lambda: np.degrees(np.arcsin(_KNEE_DROP / _THIGH)),
+         "That angle is measured from the horizontal. The flexion angle is 0 with the thigh "
+         "hanging straight down, so the knee is l cos θ below the hip, not l sin θ."),
+        (lambda: np.degrees(np.arccos(_KNEE_DROP / (_THIGH + 0.246 * 1.75))),
+         "The knee sits at the end of the thigh: use the thigh length alone, not the leg's."),
+        (lambda: 90.0, "At 90° the thigh is horizontal and the knee is level with the hip; "
+                       "it should be 10 cm lower."),
+    ),
+))
+_add(Exercise(
+    key="01.2", title="The CoM in a crouch",
+    prompt="Lower the pelvis of the 2D rig `rig` by 20 cm with both feet planted "
+           "(`ik.plant_feet`). How many metres does the CoM drop? Is the character still "
+           "balanced?",
+    kind="number", unit="m", rtol=0.005, needs=("rig",),
+    expected=lambda rig: float(np.subtract(*_crouch_com_drop(rig))),
+    hint="Plant the feet with ik.plant_feet(rig, pelvis[None]), then subtract the crouched "
+         "CoM height rig.com(angles, pelvis)[1] from the standing one rig.com()[1].",
+    mistakes=(
+        (lambda rig: 0.20,
+         "That is the pelvis's drop. The feet and shanks hardly move while the legs fold, so "
+         "the CoM falls less than the pelvis: compute it with rig.com."),
+        (lambda rig: -float(np.subtract(*_crouch_com_drop(rig))),
+         "A drop is positive: standing CoM height minus crouched."),
+        (lambda rig: _crouch_com_drop(rig)[1],
+         "That is the crouched CoM's height above the ground; the drop is the standing height "
+         "minus it."),
+    ),
+))
+
 # -- 02 muscles as springs -------------------------------------------------------------------
 _R, _K, _THETA = 0.12, 8000.0, np.pi / 2
 

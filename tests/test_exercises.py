@@ -9,6 +9,7 @@ import pytest
 
 from jumplab.errors import JumpLabError
 from jumplab.exercises import EXERCISES, CheckResult, check, exercise, for_notebook
+from jumplab.rigs import humanoid_2d
 from jumplab.stages import Stage
 
 G = 9.81
@@ -31,10 +32,28 @@ DELTA = 2 * 0.12 - 2 * 0.12 * np.cos(np.pi / 4)   # compression of the 02/03 mus
 V07 = np.array([2.4, 2.4525])
 E07 = 0.5 * 70 * (V07 @ V07) + 70 * G * 0.25
 
+
+def _crouch_drop(rig, drop=0.20):
+    """The CoM's drop when the pelvis is lowered ``drop`` with the feet planted, by hand."""
+    from jumplab.ik import plant_feet
+
+    pelvis = np.array(rig.root.offset, float) - [0.0, drop]
+    planted = plant_feet(rig, pelvis[None])
+    assert planted.reached[0]
+    return float(rig.com()[1] - rig.com(planted.angles[0], pelvis)[1])
+
+
+RIG = humanoid_2d()
+THIGH = float(np.linalg.norm(np.subtract(*RIG.fk().positions[[RIG.index("knee_l"),
+                                                              RIG.index("hip_l")]])))
+DROP = _crouch_drop(RIG)
+
 # key -> (context, right answer computed by hand here, a wrong answer)
 CASES = {
     "00.1": ({}, "in-air", "thrust"),
     "00.2": ({}, (2 / G) ** 0.5, 0.5),
+    "01.1": ({}, np.degrees(np.arccos(0.10 / THIGH)), 90.0),
+    "01.2": ({"rig": RIG}, DROP, 0.20),
     "02.1": ({}, 0.24 * np.cos(np.pi / 4), 0.24),
     "02.2": ({}, 4000 * DELTA**2, 8000 * DELTA**2),
     "02.3": ({}, (G * 1.5) ** 0.5, (2 * G * 1.5) ** 0.5),
@@ -142,10 +161,33 @@ def test_missing_context_and_unknown_keys_raise():
 
 
 def test_each_notebook_has_at_least_two_exercises():
-    for number in (0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11):
+    for number in (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11):
         assert len(for_notebook(number)) >= 2, number
 
 
 def test_results_render_as_html():
     html = check("02.1", 0.1).__repr__() + check("02.1", 0.1)._repr_html_()
     assert "Exercise 02.1" in html
+
+
+def test_skeleton_exercises_check_against_the_rig():
+    # 01.1: the knee ends up 10 cm below the hip in forward kinematics
+    q = np.zeros(RIG.n_dof)
+    q[RIG.dof_index("hip_l")] = np.radians(exercise("01.1").solution())
+    kin = RIG.fk(q)
+    below = kin.positions[RIG.index("hip_l"), 1] - kin.positions[RIG.index("knee_l"), 1]
+    assert abs(below - 0.10) < 1e-3
+    assert "horizontal" in check("01.1", np.degrees(np.arcsin(0.10 / THIGH))).message
+    assert "radians" in check("01.1", np.arccos(0.10 / THIGH)).message
+    leg = THIGH + 0.246 * 1.75
+    assert "thigh length alone" in check("01.1", np.degrees(np.arccos(0.10 / leg))).message
+    # 01.2: the CoM falls less than the pelvis, and the common slips get their own hints
+    assert 0.10 < DROP < 0.20
+    assert "pelvis's drop" in check("01.2", 0.20, rig=RIG).message
+    assert "positive" in check("01.2", -DROP, rig=RIG).message
+    assert "centimetres" in check("01.2", 100 * DROP, rig=RIG).message
+    # a taller rig gives its own answer: the check reads the rig it is given
+    tall = humanoid_2d(height=2.0)
+    assert check("01.2", _crouch_drop(tall), rig=tall).correct
+    with pytest.raises(JumpLabError, match="needs rig"):
+        check("01.2", DROP)

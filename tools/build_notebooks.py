@@ -6,8 +6,7 @@ Each notebook is described here as a list of Markdown and code cells, so the not
 regenerated and reviewed as Python. Notebooks are written with their outputs stripped (nbval
 executes them afresh). A student notebook leaves every exercise answer as ``...``, which the
 self-check reports as "not answered yet"; its solutions notebook in ``notebooks/solutions/``
-fills in the answers and asserts that the checks pass. ``01-skeleton.ipynb`` is written by
-hand and is not touched here.
+fills in the answers and asserts that the checks pass.
 """
 
 # ruff: noqa: E501  (notebook cell sources below keep their natural line length)
@@ -396,6 +395,20 @@ def _nb02() -> Book:
         assert np.isclose(calib.result["speed"] / v1, 2.0, rtol=0.05)     # v grows like √k
         calib.set(k=cal.scale)
         """),
+        md("""
+        The scale comes out as 1: the rig's default stiffness (`jumplab.rigs.DEFAULT_STIFFNESS`)
+        *is* this calibration, made on the energy budget. The torque method runs the same
+        springs `TORQUE_METHOD_GAIN` times stiffer, because the seed's torque chain
+        (notebook 03) turns only a small share of the springs' work into motion of the body;
+        notebooks 06 and 08 measure that share.
+        """),
+        code("""
+        from jumplab.controller.model import TORQUE_METHOD_GAIN, method_rig
+        print(f"torque method: springs {TORQUE_METHOD_GAIN:.1f} x stiffer, k = " +
+              ", ".join(f"{m.name} {m.k / 1000:.0f} kN/m" for m in method_rig(rig, "torque").muscles[:3]))
+        assert np.isclose(cal.scale, 1.0, rtol=0.01)
+        assert np.isclose(method_rig(rig, "torque").muscles[0].k, TORQUE_METHOD_GAIN * rig.muscles[0].k)
+        """),
         Ex("02.3", "answer_02_3 = float(eq.speed_for_flat_distance(1.5))"),
         md("""
         ## 6. The character against people
@@ -554,6 +567,23 @@ def _nb03() -> Book:
         assert np.isclose(a, tau / (m_limb * r_limb))     # the chain is F = τ / r, a = F / m
         """),
         md("""
+        Each muscle's push $p = L/r$ points along its own limb, tangent to its own joint's
+        circle: at the hip, the knee and the ankle these directions differ, so when the seed
+        sums them for the body most of the pushes cancel. Only a small share of the work the
+        springs do ends up as motion of the body. This is why the torque method (notebook 06)
+        runs the same springs `TORQUE_METHOD_GAIN` times stiffer than the energy method, whose
+        springs are calibrated on the energy budget (notebook 02):
+        """),
+        code("""
+        from jumplab.controller.model import TORQUE_METHOD_GAIN
+        from jumplab.rigs import DEFAULT_STIFFNESS
+        print(f"energy method k: " + ", ".join(f"{j} {v / 1000:.1f} kN/m" for j, v in DEFAULT_STIFFNESS.items()))
+        print(f"torque method k: " + ", ".join(f"{j} {v * TORQUE_METHOD_GAIN / 1000:.0f} kN/m"
+                                              for j, v in DEFAULT_STIFFNESS.items())
+              + f"  ({TORQUE_METHOD_GAIN:.1f} x)")
+        assert TORQUE_METHOD_GAIN > 1
+        """),
+        md("""
         ## 4. Angular acceleration
 
         For the thrust the seed uses the rotational form directly: with the limb's mass m at
@@ -574,8 +604,8 @@ def _nb03() -> Book:
         md("""
         ## 5. The whole rig
 
-        `jl.muscles.joint_torques` gives every muscle's torque on its joint for a batch of
-        poses, in either form. A crouch (hips, knees and ankles bent) shows how much larger
+        `jl.muscles.torques` gives every muscle's torque on its joint for a batch of poses,
+        in either form (`jl.muscles.joint_torques` sums them onto the rig's dofs). A crouch (hips, knees and ankles bent) shows how much larger
         the seed's torques are than the true ones.
         """),
         code("""
@@ -676,8 +706,19 @@ def _nb04() -> Book:
         ## 4. The reach envelope
 
         Turn the question round: with at most speed v, which targets can the character reach?
-        Eliminating the air time gives the *safety parabola*; the flat and vertical limits are
-        where it meets Δy = 0 and Δx = 0:
+        Eliminating the air time gives the *safety parabola*. Step by step: on the edge of the
+        reachable region the least speed equals the available speed v,
+
+        $$v^2 = g\\left(\\Delta_y + \\sqrt{\\Delta_x^2 + \\Delta_y^2}\\right)
+        \\;\\Rightarrow\\; \\frac{v^2}{g} - \\Delta_y = \\sqrt{\\Delta_x^2 + \\Delta_y^2}.$$
+
+        Squaring both sides,
+
+        $$\\frac{v^4}{g^2} - \\frac{2 v^2}{g}\\Delta_y + \\Delta_y^2 = \\Delta_x^2 + \\Delta_y^2
+        \\;\\Rightarrow\\; \\Delta_y = \\frac{v^2}{2g} - \\frac{g\\,\\Delta_x^2}{2 v^2}.$$
+
+        The flat and vertical limits are where it meets $\\Delta_y = 0$
+        ($\\Delta_x = v^2/g$) and $\\Delta_x = 0$ ($\\Delta_y = v^2/(2g)$):
         """),
         code("""
         display(derivation(eq.reach_height, dx=1.0, v=3.5))
@@ -784,6 +825,9 @@ def _nb05() -> Book:
         angle between *joint → end* and *joint → target* (found with a dot product), clamp it
         to the joint's limits, and repeat. `jumplab.ik.ccd` does this for a whole batch of
         targets at once; `ccd_history` stops it after 0, 1, 2, ... sweeps so each can be drawn.
+        Sweep 0 is the solver's start, hip and knee bent 0.3 rad: a straight limb is a fixed
+        point of CCD (once it points at the target, each joint's rotation toward the target is
+        zero and the leg can never fold), so it never starts there.
         """),
         code("""
         from jumplab import ik
@@ -796,21 +840,28 @@ def _nb05() -> Book:
         target = hip + np.array([0.25, -0.6])
         hist = ccd_history(rig, chain, target, sweeps=6)
 
-        fig, axes = plt.subplots(1, 7, figsize=(12, 3), sharey=True)
+        fig, axes = plt.subplots(1, 7, figsize=(12, 3.4), sharex=True, sharey=True)
         for i, ax in enumerate(axes):
             for j in range(i):
                 ax.plot(*hist["positions"][j].T, "-", color="C0", alpha=0.2)
             ax.plot(*hist["positions"][i].T, "-o", color="C0", lw=2)
             ax.plot(*target, "*", color="C3", ms=12)
             ax.set_title(f"sweep {i}\\n{hist['residual'][i] * 100:.1f} cm")
-            ax.set_aspect("equal"); ax.set_xticks([])
+            ax.set_aspect("equal"); ax.set_xlim(hip[0] - 0.15, hip[0] + 0.4)
+            ax.set_xlabel("x (m)")
+        axes[0].set_ylabel("y (m)")
         plt.show()
         assert np.all(np.diff(hist["residual"]) <= 1e-12)      # each sweep gets closer
+        ratio = hist["residual"][1:] / hist["residual"][:-1]
+        print("share of the gap left after each sweep:", np.round(ratio, 2))
+        assert 0.4 < ratio.mean() < 0.95
         """),
         md("""
         Move the target and step through the sweeps. The dashed leg is the analytic solution
-        (law of cosines); the right panel shows how fast CCD closes in. It is greedy: the
-        first sweeps do most of the work, the last millimetres take many more.
+        (law of cosines); the right panel shows how fast CCD closes in. Each sweep leaves a
+        roughly constant share of the gap (printed above), so the error falls geometrically:
+        steady, but the leg needs a few dozen sweeps to come within a millimetre, while the
+        analytic solution is exact in one step.
         """),
         code("""
         ccd = ccd_panel(rig, dx=0.25, dy=-0.6, sweep=1)
@@ -878,14 +929,17 @@ def _nb05() -> Book:
         r_closed = np.vstack([rect, rect[:1]])
         ax[0].plot(r_closed[:, 0], r_closed[:, 1], "--", label="seed's rectangle")
         ax[0].plot(cp[:, 0], cp[:, 2], "k.", label="contacts")
-        ax[0].scatter(com[:, 0], com[:, 2], c=ok, cmap="coolwarm_r", zorder=3, label="CoM projection")
+        ax[0].plot(com[ok, 0], com[ok, 2], "o", color="tab:blue", zorder=3, label="CoM projection, balanced")
+        ax[0].plot(com[~ok, 0], com[~ok, 2], "o", color="tab:red", zorder=3, label="CoM projection, not balanced")
         ax[0].set_xlabel("x (m)"); ax[0].set_ylabel("z (m)"); ax[0].set_aspect("equal")
-        ax[0].legend(fontsize=7); ax[0].set_title("support polygon (3D rig, ground plane)")
+        ax[0].legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
+        ax[0].set_title("support polygon (3D rig, ground plane)")
         ax[1].plot(shifts, err, "-o")
         ax[1].set_xlabel("pelvis shift forward (m)"); ax[1].set_ylabel("balance error (m)")
         ax[1].set_title("shifting the pelvis with the feet planted")
         plt.show()
-        print("balanced:", dict(zip(np.round(shifts, 2), ok)))
+        print("pelvis shift (m): " + " ".join(f"{x:+.2f}" for x in shifts))
+        print("balanced:         " + " ".join(f"{'yes' if b else 'no':>5s}" for b in ok))
         assert ok[len(shifts) // 2] and not ok[0] and not ok[-1]
         """),
         Ex("05.4", """
@@ -1013,7 +1067,8 @@ def _nb00() -> Book:
 
         The seed (a talk, "Controller for Jumping Animations to Achieve Target Positions")
         makes a character jump and land on a target by simulating its muscles as springs. A
-        jump has five stages; the controller handles them through in-air:
+        jump has five stages (the seed's controller covers the first four and names a
+        landing; this package adds a simple landing that absorbs the impact):
 
         1. **path estimation** (before the jump): the takeoff velocity that lands the CoM on
            the target after an air time;
@@ -1043,6 +1098,23 @@ def _nb00() -> Book:
         jump = jl.plan_jump(rig, (1.0, 0.0), method="energy")
         print(jump.summary())
         assert jump.landing_error < 0.01
+        """),
+        md("""
+        Two lines of the summary differ on purpose. The *planned* takeoff velocity is path
+        estimation's: the velocity that would carry the **standing** CoM to the target. By the
+        time the feet leave the ground the windup and thrust have moved the CoM, mostly
+        forward (printed below), so the controller aims the *actual* takeoff from where the
+        CoM really is, in the same air time: it needs less forward speed, and the landing
+        still hits the target.
+        """),
+        code("""
+        air = np.array([s is jl.Stage.IN_AIR for s in jump.motion.stages])
+        takeoff = int(np.argmax(air))
+        moved = jump.motion.com[takeoff] - jump.motion.com[0]
+        print(f"the CoM moved {np.round(moved, 3)} m between standing and takeoff")
+        print(f"planned velocity {np.round(jump.planned_velocity, 3)} m/s, actual "
+              f"{np.round(jump.takeoff_velocity, 3)} m/s, air time {jump.t_air:.3f} s")
+        assert moved[0] > 0 and jump.takeoff_velocity[0] < jump.planned_velocity[0]
         """),
         code("""
         from IPython.display import HTML
@@ -1102,6 +1174,330 @@ def _nb00() -> Book:
         "Plan a torque-based jump to the same target and compare `summary()`s.",
         "Try a target on a platform, `(1.0, 0.2)`, or a drop, `(1.0, -0.3)`.",
         "Notebook 01 builds the skeleton the jump moves.",
+    ]
+    return b
+
+
+# ==========================================================================================
+# 01 skeleton
+# ==========================================================================================
+@book(1)
+def _nb01() -> Book:
+    b = Book(1, objectives=[
+        "read the character's rig as the seed describes it: a tree of joints, each with a "
+        "position, a rotation, a scale and the mass of the limb it drives",
+        "compute forward kinematics (FK) for one pose and for ten thousand poses at once",
+        "find the centre of mass (CoM) from the limb masses, and check it against anthropometry",
+        "build the support polygon from the feet's ground contacts and measure the balance error",
+        "compare the 2D (sagittal) rig with the 3D rig, and move the leg joints with sliders",
+    ])
+    b.solution_setup = """\
+        from jumplab import balance, ik
+        rig = jl.humanoid_2d()
+        """
+    b.cells += [
+        code("""
+        import time
+        from jumplab import balance, ik
+        from jumplab.widgets.skeleton import bones, skeleton_explorer
+        """),
+        md("""
+        ## 1. The joint tree
+
+        The default rigs are built from Winter's anthropometric tables for a 1.75 m, 70 kg
+        person (`height=` and `mass=` change both). Each joint drives one limb and stores that
+        limb's mass; the root is the pelvis. Every hinge angle is a **flexion angle: 0 when the
+        limb is straight (the standing pose), positive as it bends**.
+        """),
+        code("""
+        rig = jl.humanoid_2d()
+        print(rig)
+        print(rig.tree())
+        """),
+        code("""
+        for j in rig.joints[:4]:
+            print(f"{j.name:10s} parent={str(j.parent):8s} offset={np.round(j.offset, 3)} "
+                  f"mass={j.mass:.2f} kg dofs={j.dof_labels}")
+        # the limb masses add up to the body mass
+        assert abs(rig.masses.sum() - 70.0) < 1e-9
+        rig.dof_names
+        """),
+        md("""
+        ## 2. Forward kinematics
+
+        Walking the tree from the root, each joint's world rotation is its parent's rotation
+        times its own rest rotation and hinge rotations, and its position is the parent's
+        position plus the parent's rotation applied to the joint's offset:
+
+        $$R_j = R_p\\,R^{\\rm rest}_j\\,R(a_j, q_j), \\qquad x_j = x_p + R_p\\,\\text{offset}_j .$$
+
+        **One step by hand.** In the sagittal plane a hinge is a rotation about +z,
+        $R(\\theta) = \\begin{pmatrix}\\cos\\theta & -\\sin\\theta\\\\ \\sin\\theta & \\cos\\theta\\end{pmatrix}$.
+        Standing, the knee hangs a thigh length $l$ below the hip, $\\text{offset}_{knee} = (0, -l)$.
+        Flex the hip by θ (the pelvis upright, $R_p = I$):
+
+        $$x_{knee} - x_{hip} = R(\\theta)\\begin{pmatrix}0\\\\-l\\end{pmatrix}
+          = \\begin{pmatrix}\\cos\\theta\\cdot 0 - \\sin\\theta\\cdot(-l)\\\\
+                             \\sin\\theta\\cdot 0 + \\cos\\theta\\cdot(-l)\\end{pmatrix}
+          = \\begin{pmatrix} l\\sin\\theta\\\\ -l\\cos\\theta\\end{pmatrix}.$$
+
+        So flexing the hip swings the knee forward by $l\\sin\\theta$ and leaves it
+        $l\\cos\\theta$ below the hip. Sympy does the same product, and the rig agrees:
+        """),
+        code("""
+        import sympy as sp
+        theta, l = sp.symbols("theta l", positive=True)
+        R = sp.Matrix([[sp.cos(theta), -sp.sin(theta)], [sp.sin(theta), sp.cos(theta)]])
+        knee_rel = R * sp.Matrix([0, -l])
+        display(Markdown(f"$$x_{{knee}} - x_{{hip}} = {sp.latex(knee_rel)}$$"))
+        f_knee = sp.lambdify((theta, l), knee_rel, "numpy")
+        """),
+        code("""
+        def draw(ax, rig, kin, **style):
+            pos, tips = kin.positions, kin.tips
+            for a, b in bones(rig):
+                end = tips[a] if b < 0 else pos[b]
+                ax.plot([pos[a, 0], end[0]], [pos[a, 1], end[1]], "-", **style)
+            ax.set_aspect("equal")
+
+        q = np.zeros(rig.n_dof)
+        q[rig.dof_index("hip_l")] = np.radians(60)
+        q[rig.dof_index("knee_l")] = np.radians(70)
+        q[rig.dof_index("elbow_r")] = np.radians(90)
+
+        fig, axes = plt.subplots(1, 2, figsize=(6.5, 5), sharex=True, sharey=True)
+        for ax, pose, title in zip(axes, (None, q), ("rest pose", "left hip 60°, knee 70°,\\nright elbow 90°")):
+            draw(ax, rig, rig.fk(pose), color="tab:blue", lw=2)
+            com_pose = rig.com(pose)
+            ax.plot(*com_pose, "o", color="tab:red", label="CoM")
+            ax.axhline(0, color="0.5", lw=1)
+            ax.set_xlabel("x (m), forward")
+            ax.set_title(title)
+            ax.set_xlim(-0.4, 0.55)
+        axes[0].set_ylabel("y (m), up")
+        axes[0].legend(fontsize=8, loc="upper right")
+        plt.show()
+        """),
+        code("""
+        kin = rig.fk(q)
+        knee, hip = kin.positions[rig.index("knee_l")], kin.positions[rig.index("hip_l")]
+        # bone lengths do not change with the pose
+        thigh = np.linalg.norm(knee - hip)
+        assert abs(thigh - 0.245 * 1.75) < 1e-12
+        # 60° of hip flexion swings the knee forward by thigh * sin(60°), as derived above
+        assert abs((knee - hip)[0] - thigh * np.sin(np.radians(60))) < 1e-12
+        assert np.allclose(knee - hip, np.ravel(f_knee(np.radians(60), thigh)))
+        print(f"thigh {thigh:.4f} m; knee - hip = {np.round(knee - hip, 4)} m")
+        """),
+        code("""
+        n = scaled(10_000, 2_000)
+        rng = np.random.default_rng(0)
+        poses = rng.uniform(rig.limits[:, 0], rig.limits[:, 1], (n, rig.n_dof))
+        t0 = time.perf_counter()
+        batch = rig.fk(poses)
+        coms = rig.com(poses)
+        dt = time.perf_counter() - t0
+        print(f"{n} poses: positions {batch.positions.shape}, CoMs {coms.shape}, "
+              f"{n / dt:,.0f} poses/s")
+        """),
+        Ex("01.1", """
+            kin0 = rig.fk()
+            thigh = np.linalg.norm(kin0.positions[rig.index("knee_l")] - kin0.positions[rig.index("hip_l")])
+            # the knee is l cos θ below the hip: solve l cos θ = 0.10
+            answer_01_1 = float(np.degrees(np.arccos(0.10 / thigh)))
+            q_ex = np.zeros(rig.n_dof)
+            q_ex[rig.dof_index("hip_l")] = np.radians(answer_01_1)
+            k_ex = rig.fk(q_ex).positions
+            assert abs(k_ex[rig.index("hip_l"), 1] - k_ex[rig.index("knee_l"), 1] - 0.10) < 1e-9
+            """),
+        md("""
+        ## 3. The centre of mass
+
+        The CoM is the mass-weighted mean of the limb centres of mass,
+
+        $$c = \\frac{\\sum_i m_i c_i}{\\sum_i m_i},$$
+
+        where $c_i$ is limb i's own CoM (from FK: a fraction of the way along its bone, by
+        Winter's tables). For a standing adult it sits at about 55-57 % of the height.
+        """),
+        code("""
+        com = rig.com()
+        print("standing CoM", np.round(com, 3), f"= {com[1] / rig.height:.3f} of the height")
+        assert 0.53 < com[1] / rig.height < 0.58
+        # the formula by hand from the limb CoMs
+        seg = rig.segment_coms()
+        assert np.allclose(com, (rig.masses[:, None] * seg).sum(0) / rig.masses.sum())
+        # the CoM of every pose lies inside the box around its joints and limb tips
+        pts = np.concatenate([batch.positions, batch.tips], axis=1)
+        assert np.all(coms >= pts.min(axis=1) - 1e-12) and np.all(coms <= pts.max(axis=1) + 1e-12)
+        """),
+        md("""
+        ## 4. The support polygon and the balance error
+
+        The character is balanced while its CoM, projected on the ground, lies over the
+        **support polygon**: the convex hull of the feet's ground contacts (the seed uses the
+        rectangle around them). The **balance error** is the distance of the projection from
+        the polygon's centroid. In 2D the polygon is an interval on the x axis.
+        """),
+        code("derivation(eq.balance_error, com=[0.05, 0.95], centroid=[0.0, 0.0])"),
+        code("""
+        cp = rig.contact_points()
+        poly = balance.support_polygon(cp)
+        print("contacts\\n", np.round(cp, 3))
+        print("support interval", poly.ravel().round(3),
+              "balance error", round(float(balance.balance_error(com, cp)), 3), "m")
+        assert balance.is_balanced(com, cp)
+        """),
+        code("""
+        # lean the whole body forward about the ankles' line: the CoM leaves the feet
+        lean = np.radians(np.arange(0, 21, 2))
+        root = np.array(rig.root.offset)
+        pelvis = np.stack([root[0] + root[1] * np.sin(lean), root[1] * np.cos(lean)], -1)
+        q_lean = np.zeros((len(lean), rig.n_dof))
+        q_lean[:, rig.dof_index("ankle_l")] = q_lean[:, rig.dof_index("ankle_r")] = lean
+        c = rig.com(q_lean, pelvis, -lean)
+        ok = balance.is_balanced(c, rig.contact_points(q_lean, pelvis, -lean))
+        for a, e, b in zip(np.degrees(lean), balance.balance_error(c, cp), ok, strict=True):
+            print(f"lean {a:4.0f}°  balance error {e:.3f} m  balanced {b}")
+        assert ok[0] and not ok[-1]
+        """),
+        md("""
+        Standing, the CoM is above the ankles, which sit behind the middle of the foot, so the
+        balance error starts at about 7 cm with the CoM behind the centroid. Leaning forward
+        first brings the projection over the centroid (the error falls to almost 0 near 4°),
+        then past it, until it leaves the support interval at the toes between 12° and 14°:
+        the balance error measures how centred the CoM is, *balanced* whether it is inside.
+        """),
+        code("""
+        err_lean = balance.balance_error(c, cp)
+        assert abs(err_lean[0] - 0.07) < 0.01 and np.degrees(lean[np.argmin(err_lean)]) == 4
+        assert ok[lean <= np.radians(12.01)].all() and not ok[lean >= np.radians(13.99)].any()
+        """),
+        Ex("01.2", """
+            crouch = np.array(rig.root.offset) - [0.0, 0.20]
+            sol = ik.plant_feet(rig, crouch[None])
+            assert sol.reached[0]
+            answer_01_2 = float(rig.com()[1] - rig.com(sol.angles[0], crouch)[1])
+            # the legs fold, so the CoM falls less than the pelvis; the crouch is still balanced
+            assert 0.10 < answer_01_2 < 0.20
+            assert balance.is_balanced(rig.com(sol.angles[0], crouch),
+                                       rig.contact_points(sol.angles[0], crouch))
+            """, check_args="rig=rig"),
+        md("""
+        ## 5. The 3D rig
+
+        `humanoid_3d()` has the same tree with z to the character's right. Hips have three
+        dofs (flexion, abduction, rotation), ankles two (flexion, inversion), the spine and
+        shoulders three. Every flexion axis is ±z, so a pose that only flexes moves the 3D
+        joints exactly as the 2D rig does in the x-y plane. Each foot has four contacts, so
+        the support polygon is a real region of the ground.
+        """),
+        code("""
+        rig3 = jl.humanoid_3d()
+        print(rig3)
+        q3 = np.zeros(rig3.n_dof)
+        for i, name in enumerate(rig.dof_names):
+            q3[rig3.dof_index(name)] = q[i]
+        same = np.abs(rig3.fk(q3).positions[:, :2] - rig.fk(q).positions).max()
+        print("largest 2D/3D difference for a pure flexion pose:", same, "m")
+        assert same < 1e-12
+        """),
+        code("""
+        # plant the feet and shift the pelvis 8 cm to the right and 15 cm down
+        shift = np.array(rig3.root.offset) + [0.0, -0.15, 0.08]
+        res = ik.plant_feet(rig3, shift[None])
+        assert res.reached[0] and res.residual[0] < 1e-6
+        q_shift = res.angles[0]
+        cp3 = rig3.contact_points(q_shift, shift)
+        poly3 = balance.support_polygon(cp3)
+        com3 = rig3.com(q_shift, shift)
+
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 4))
+        kin3 = rig3.fk(q_shift, shift)
+        for a, b in bones(rig3):
+            end = kin3.tips[a] if b < 0 else kin3.positions[b]
+            a1.plot([kin3.positions[a, 2], end[2]], [kin3.positions[a, 1], end[1]], "-",
+                    color="tab:blue")
+        a1.plot(com3[2], com3[1], "o", color="tab:red", label="CoM")
+        a1.set_aspect("equal")
+        a1.set_xlabel("z (m), right")
+        a1.set_ylabel("y (m), up")
+        a1.legend(fontsize=7)
+        a1.set_title("front view")
+        a2.fill(poly3[:, 0], poly3[:, 1], color="tab:green", alpha=0.3, label="support polygon")
+        a2.plot(cp3[:, 0], cp3[:, 2], "s", color="tab:green", label="contacts")
+        proj = balance.ground_projection(com3)
+        a2.plot(*proj, "x", color="tab:red", ms=10, mew=2, label="CoM on ground")
+        cen = balance.polygon_centroid(poly3)
+        a2.plot(*cen, "+", color="k", ms=10, label="centroid")
+        a2.set_aspect("equal")
+        a2.invert_yaxis()
+        a2.set_xlabel("x (m), forward")
+        a2.set_ylabel("z (m), right")
+        a2.legend(fontsize=7)
+        a2.set_title("ground, from above")
+        plt.show()
+        print("balance error", round(float(balance.balance_error(com3, cp3)), 3), "m, balanced:",
+              bool(balance.is_balanced(com3, cp3)))
+        assert proj[1] > 0.03  # the CoM moved right with the pelvis
+        """),
+        md("""
+        ## 6. Move the legs yourself
+
+        One slider per leg joint (degrees; the rig works in radians). The body is lowered or
+        raised so that its lowest foot contact stays on the ground; the contacts on the ground
+        make the support polygon (green), the red dot is the CoM and the cross its ground
+        projection. Try the angle of exercise 01.1 on `hip_l`.
+        """),
+        code("""
+        explorer = skeleton_explorer(rig)
+        explorer
+        """),
+        code("""
+        # the sliders drive the same numbers a test can read
+        explorer.set(hip_l=45.0, knee_l=60.0)
+        print(explorer.result["com_text"], "balance error", round(explorer.result["balance_error"], 3))
+        assert abs(explorer.result["angles"][rig.dof_index("knee_l")] - np.radians(60)) < 1e-12
+        x_bent = explorer.result["com"][0]
+        explorer.set(hip_l=0.0, knee_l=0.0)
+        assert explorer.result["balanced"] and explorer.result["com"][0] < x_bent
+        """),
+        md("""
+        The 3D rig gets the same panel, with sliders for abduction, rotation and inversion as
+        well; its ground view shows the support polygon from above.
+        """),
+        code("""
+        explorer3 = skeleton_explorer(rig3)
+        explorer3
+        """),
+        code("""
+        explorer3.set(**{"hip_l.abd": 20.0})
+        assert explorer3.result["polygon"].shape[-1] == 2
+        explorer3.set(**{"hip_l.abd": 0.0})
+        assert explorer3.result["balanced"]
+        """),
+    ]
+    b.summary = [
+        "The rig is a typed tree of joints; each stores offset, rotation, scale, hinge axes "
+        "with limits and the mass of its limb. Angles are flexion angles: 0 straight, positive "
+        "bent.",
+        "Forward kinematics composes rotations down the tree (one planar step: the knee is "
+        "(l sin θ, -l cos θ) from the hip); `rig.fk` and `rig.com` evaluate thousands of poses "
+        "in one call.",
+        "The CoM is the mass-weighted mean of the limb CoMs, at about 0.57 of the height "
+        "standing; in a crouch it falls less than the pelvis.",
+        "Balance compares the CoM's ground projection with the support polygon of the ground "
+        "contacts: inside means balanced, the distance from the centroid is the balance error.",
+    ]
+    b.next_steps = [
+        "Predict the lean at which the CoM passes the toes, arctan(d / h) with d the distance "
+        "from the CoM's projection to the toes and h the CoM height, and compare it with the "
+        "table in section 4.",
+        "Build `jl.humanoid_2d(height=1.5, mass=45)` and check that the CoM stays at the same "
+        "fraction of the height.",
+        "In the 3D explorer, abduct one hip and watch the support polygon shrink to one foot.",
+        "Notebook 02 puts springs across the hip, knee and ankle and asks how much energy a "
+        "crouch stores.",
     ]
     return b
 
@@ -1992,12 +2388,22 @@ def _nb11() -> Book:
         fig, ax = plt.subplots(figsize=(7, 3))
         for H in heights:
             j = jl.plan_jump(rig, (0.8, 0.0), method="energy", apex_height=H, n_samples=n_samples)
-            rise = j.motion.com[:, 1].max() - j.motion.com[0, 1]
+            air = np.array([s is jl.Stage.IN_AIR for s in j.motion.stages])
+            rise = j.motion.com[air, 1].max() - j.motion.com[np.argmax(air), 1]
             ax.plot(j.motion.com[:, 0], j.motion.com[:, 1], label=f"H = {H} m (t_air {j.t_air:.2f} s)")
-            print(f"apex {H} m: air time {j.t_air:.3f} s, landing error {j.landing_error:.1e} m")
-            assert j.landing_error < 0.01
+            print(f"apex {H} m: air time {j.t_air:.3f} s, CoM rise over takeoff {rise:.3f} m, "
+                  f"landing error {j.landing_error:.1e} m")
+            assert j.landing_error < 0.01 and abs(rise - H) < 0.03
         ax.set_aspect("equal"); ax.legend(fontsize=7); ax.set_xlabel("x (m)"); ax.set_ylabel("CoM y (m)")
+        ax.set_title("CoM paths of apex-height jumps to 0.8 m")
         plt.show()
+        """),
+        md("""
+        The CoM's rise over its takeoff height comes within a few centimetres of H, not
+        exactly H: H fixes the planned air time, and the thrust, which leaves the ground from
+        a different point than the standing CoM the plan started from, aims the real takeoff
+        to land on the target in that air time (notebook 00 shows the same for the least-speed
+        jump).
         """),
         code("""
         from jumplab.widgets.path import apex_panel
@@ -2072,6 +2478,12 @@ def _nb11() -> Book:
         back = jl.bvh.read_bvh(out)
         frame_time = float([l for l in text.splitlines() if l.startswith("Frame Time")][0].split()[-1])
         assert abs(frame_time - 1 / j_high.motion.fps) < 1e-6
+        # the file's own forward kinematics gives back the jump's joint positions
+        bvh_positions, _ = back.fk()
+        order = [back.names.index(n) for n in j_high.motion.rig.names]
+        gap = np.abs(bvh_positions[:, order, :2] - j_high.motion.positions).max()
+        print(f"{back.n_frames} frames read back; largest joint-position difference {gap:.1e} m")
+        assert back.n_frames == j_high.motion.n_frames and gap < 1e-6
         """),
         md("""
         In Blender: *File → Import → Motion Capture (.bvh)*, scale 1, forward -Z or X to taste,

@@ -274,7 +274,7 @@ def _least_speed(dim: int):
     from ._symbols import col, g, gravity, vec
 
     t = sp.Symbol("t", positive=True)
-    D = sp.Symbol("|Delta|", positive=True)
+    D = sp.Symbol(r"\left|\Delta\right|", positive=True)
     delta = vec("Delta", dim)
     x0, x = vec("x0", dim), vec("x", dim)
     a = gravity(dim)
@@ -295,7 +295,7 @@ def _least_speed(dim: int):
     in_norm = sp.simplify(at_star.subs(delta[0] ** 2, D**2 - others))
     t_norm = sp.simplify(t_star.subs(delta[0] ** 2, D**2 - others))
     to_points = {delta[i]: x[i] - x0[i] for i in range(dim)}
-    V2 = sp.Symbol("|v_0|^2")
+    V2 = sp.Symbol(r"\left|v_0\right|^{2}")
     steps = [
         ("The takeoff velocity for air time t, with Δ = x - x0", sp.Eq(sp.Symbol("v_0"), v0,
                                                                       evaluate=False)),
@@ -316,7 +316,11 @@ def _derive_min_speed_air_time(dim: int) -> Derived:
     import sympy as sp
 
     d = _least_speed(dim)
-    return Derived(lhs=sp.Symbol("t^*"), expr=d["t_star"].subs(d["to_points"]),
+    # the readable form sqrt(2 |Δ| / g), checked equal to sympy's root of d|v0|²/dt = 0
+    readable = sp.sqrt(2 * sp.sqrt(d["sumsq"]) / d["g"])
+    if sp.simplify(readable**4 - d["t_star"] ** 4) != 0:
+        raise RuntimeError("the least-speed air time does not simplify to sqrt(2|Δ|/g)")
+    return Derived(lhs=sp.Symbol("t^*"), expr=readable.subs(d["to_points"]),
                    symbols={"x0": d["x0"], "x": d["x"], "g": d["g"]}, steps=d["steps"][:6])
 
 

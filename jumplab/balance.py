@@ -64,7 +64,22 @@ def ground_projection(com) -> np.ndarray:
     >>> ground_projection([0.1, 0.9, -0.2]).tolist()
     [0.1, -0.2]
     """
-    return _ground(np.asarray(com, dtype=float))
+    c = np.asarray(com, dtype=float)
+    if c.ndim == 0:
+        raise JumpLabError(f"points must have shape (..., 2|3), got {c.shape}")
+    if not np.all(np.isfinite(c)):
+        raise JumpLabError("points to project must be finite, got NaN or inf")
+    return _ground(c)
+
+
+def _com_for(com, contact_points) -> np.ndarray:
+    """The CoM's ground projection, checked against the contacts' dimension."""
+    c = np.asarray(com, dtype=float)
+    dim = np.shape(contact_points)[-1]
+    if c.ndim == 0 or c.shape[-1] != dim:
+        raise JumpLabError(f"com must have shape (..., {dim}) like the contact points, got "
+                           f"{c.shape}")
+    return ground_projection(c)
 
 
 def ground_contacts(points, ground: float = 0.0, tol: float = 1e-3) -> np.ndarray:
@@ -203,7 +218,7 @@ def balance_margin(com, contact_points, method: Method = "hull", mask=None) -> n
     violated edge's distance; a lower bound on the true outside distance). Shape ``(...,)``.
     """
     poly = support_polygon(contact_points, method, mask)
-    q = ground_projection(com)
+    q = _com_for(com, contact_points)
     if poly.shape[-1] == 1:
         return np.minimum(q[..., 0] - poly[..., 0, 0], poly[..., 1, 0] - q[..., 0])
     d = _edge_distances(poly, np.broadcast_to(q, poly.shape[:-2] + (2,)))
@@ -219,6 +234,12 @@ def inside_polygon(polygon, points, tol: float = 1e-9) -> np.ndarray:
     """Whether ground points ``(..., g)`` lie inside polygons ``(..., m, g)`` (within tol)."""
     poly = np.asarray(polygon, dtype=float)
     q = np.asarray(points, dtype=float)
+    if poly.ndim < 2 or poly.shape[-1] not in (1, 2) or q.ndim == 0 or q.shape[-1] != \
+            poly.shape[-1]:
+        raise JumpLabError(f"polygon (..., m, g) and points (..., g) need the same ground "
+                           f"dimension g (1 or 2), got {poly.shape} and {q.shape}")
+    if not (np.all(np.isfinite(poly)) and np.all(np.isfinite(q))):
+        raise JumpLabError("polygon and points must be finite, got NaN or inf")
     lo, hi = poly.min(-2), poly.max(-2)
     in_box = np.all((q >= lo - tol) & (q <= hi + tol), axis=-1)
     if poly.shape[-1] == 1:
@@ -250,7 +271,7 @@ def balance_error(com, contact_points, method: Method = "hull", mask=None) -> np
     0.05
     """
     poly = support_polygon(contact_points, method, mask)
-    d = ground_projection(com) - polygon_centroid(poly)
+    d = _com_for(com, contact_points) - polygon_centroid(poly)
     return np.linalg.norm(d, axis=-1)
 
 
@@ -258,7 +279,7 @@ def is_balanced(com, contact_points, method: Method = "hull", mask=None,
                 tol: float = 1e-9) -> np.ndarray:
     """True where the CoM's ground projection lies inside the support polygon, ``(...,)``."""
     poly = support_polygon(contact_points, method, mask)
-    return inside_polygon(poly, ground_projection(com), tol)
+    return inside_polygon(poly, _com_for(com, contact_points), tol)
 
 
 @dataclass(frozen=True)

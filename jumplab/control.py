@@ -42,7 +42,11 @@ def pd_output(error, previous_error, kp, kd):
     float or ndarray
     """
     e = np.asarray(error, dtype=float)
-    out = kp * e + kd * (e - np.asarray(previous_error, dtype=float))
+    e0 = np.asarray(previous_error, dtype=float)
+    for label, v in (("error", e), ("previous_error", e0), ("kp", kp), ("kd", kd)):
+        if not np.all(np.isfinite(v)):
+            raise JumpLabError(f"{label} must be finite, got {v}")
+    out = kp * e + kd * (e - e0)
     return float(out) if np.ndim(out) == 0 else out
 
 

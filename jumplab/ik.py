@@ -69,20 +69,24 @@ def leg_chain(rig: Rig, side: str = "l", bones: int = 2) -> tuple[str, ...]:
     return names[: bones + 1]
 
 
-def _rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotate vectors ``v (B, k, 3)`` about unit axes ``axis (B, 3)`` by ``angle (B,)``."""
-    c = np.cos(angle)[:, None, None]
-    s = np.sin(angle)[:, None, None]
-    a = axis[:, None, :]
-    dot = np.einsum("bkj,bj->bk", v, axis)[..., None]
-    return v * c + _cross(a, v) * s + a * dot * (1.0 - c)
+def _batch(label: str, value, shape: tuple[int, ...]) -> np.ndarray:
+    """``value`` broadcast to ``shape`` (a writable copy), or a JumpLabError naming it."""
+    a = np.asarray(value, dtype=float)
+    if a.shape not in (shape[1:], shape):
+        want = " or ".join(str(x) for x in dict.fromkeys([shape[1:], shape]))
+        raise JumpLabError(f"{label} must have shape {want}, got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise JumpLabError(f"{label} must be finite, got NaN or inf")
+    return np.array(np.broadcast_to(a, shape))
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product over the last axis (3,), broadcasting; faster than np.cross here."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+def _broadcast(label: str, value, shape: tuple[int, ...]) -> np.ndarray:
+    """``value`` broadcast to ``shape`` (a writable copy), or a JumpLabError naming it."""
+    a = np.asarray(value, dtype=float)
+    try:
+        return np.array(np.broadcast_to(a, shape))
+    except ValueError:
+        raise JumpLabError(f"{label} must broadcast to shape {shape}, got {a.shape}") from None
 
 
 def ccd(
@@ -116,13 +120,26 @@ def ccd(
     tol : float
         Stop when ``|end - target| <= tol``, m.
     max_iter : int
-        Cap on sweeps; a solve also stops once a sweep no longer moves the end.
+        Cap on sweeps. A sweep that no longer moves the end (a straight limb aimed at a
+        nearer target, or joints held at their limits) bends every chain dof halfway to the
+        middle of its range and re-aims the root joint, at most three times; then the solve
+        stops.
 
     Returns
     -------
     IKResult
-        ``reached`` is False where the target was not reached within ``tol`` (unreachable
-        targets end with the chain stretched toward them).
+        ``iterations`` counts sweeps per solve, ``residual`` is ``|end - target|`` after the
+        last one; ``reached`` is False where the target was not reached within ``tol``
+        (unreachable targets end with the chain stretched toward them).
+
+    Notes
+    -----
+    One sweep turns the dofs from the end toward the root, each by Lander's angle between
+    ``end - joint`` and ``target - joint`` about its hinge axis, clipped to its limits. A dof
+    whose axis passes through the end (within ``1e-9 tol``) cannot move it and is left as
+    it is. The 2D solver works with complex numbers; the 3D one works each dof in its own
+    frame (see ``_ccd_spatial``). Solves in a batch are independent: each gets the same
+    answer, to round-off, alone or among others.
 
     >>> import jumplab as jl
     >>> rig = jl.humanoid_2d()
@@ -130,6 +147,11 @@ def ccd(
     >>> res = ccd(rig, leg_chain(rig), hip + np.array([[0.2, -0.7], [0.0, -2.0]]))
     >>> res.reached.tolist(), bool(res.residual[0] < 1e-4)
     ([True, False], True)
+    >>> rig3 = jl.humanoid_3d()
+    >>> hip3 = rig3.fk().positions[rig3.index("hip_l")]
+    >>> res3 = ccd(rig3, leg_chain(rig3), hip3 + np.array([[0.2, -0.6, -0.15]]))
+    >>> bool(res3.reached[0]), bool(res3.residual[0] <= 1e-4), bool(res3.iterations[0] > 0)
+    (True, True, True)
     """
     chain = tuple(chain)
     if len(chain) < 2:
@@ -167,76 +189,32 @@ def ccd(
                 q[d] = np.clip(0.3, *rig.limits[d])
     else:
         q = np.asarray(angles0, dtype=float)
-    q = np.array(np.broadcast_to(q, (b, rig.n_dof)))
-    if not np.all(np.isfinite(q)):
-        raise JumpLabError("angles0 must be finite")
+    q = _batch("angles0", q, (b, rig.n_dof))
     lo, hi = rig.limits[dofs, 0], rig.limits[dofs, 1]
     q[:, dofs] = np.clip(q[:, dofs], lo, hi)
-
-    rp = np.array(np.broadcast_to(
-        np.asarray(rig.root.offset if root_position is None else root_position, float),
-        (b, dim)))
-    rr_shape = (b,) if dim == 2 else (b, 3)
-    rr = np.array(np.broadcast_to(
-        np.asarray(0.0 if root_rotation is None else root_rotation, float), rr_shape))
-    pos3, axes = _chain_state_of(rig, idx, dofs, q, rp, rr)
-    t3 = np.concatenate([t, np.zeros((b, 1))], -1) if dim == 2 else t
+    rp = _batch("root_position", rig.root.offset if root_position is None else root_position,
+                (b, dim))
+    if root_rotation is None:
+        root_rotation = 0.0 if dim == 2 else np.zeros(3)
+    rr = _batch("root_rotation", root_rotation, (b,) if dim == 2 else (b, 3))
     owner = []
     for ci, i in enumerate(idx[:-1]):
         owner += [ci] * rig.joints[i].n_dof
-    dofs_arr = np.array(dofs)[None, :]
-    mid = 0.5 * (lo + hi)
-    max_kicks = 3
-    kicks = np.zeros(b, dtype=int)
     if dim == 2:
+        pos3 = _chain_points(rig, idx, q, rp, rr)
         iters = np.zeros(b, dtype=int)
         res = np.zeros(b)
         q[:, dofs] = _ccd_planar(pos3, rig.axes[dofs, 2], np.array(owner), q[:, dofs], t,
                                  lo, hi, tol, int(max_iter), iters, res)
         return IKResult(q, res, iters, res <= tol)
-    qc = q[:, dofs].copy()
-    iterations = np.zeros(b, dtype=int)
-    residual = np.linalg.norm(pos3[:, -1] - t3, axis=-1)
-    active = np.flatnonzero(residual > tol)
-    owner_arr = np.array(owner)
-    for it in range(1, int(max_iter) + 1):
-        if active.size == 0:
-            break
-        P = pos3[active]
-        A = axes[active]
-        Q = qc[active]
-        T = t3[active]
-        before = np.linalg.norm(P[:, -1] - T, axis=-1)
-        for k in range(len(dofs) - 1, -1, -1):
-            _ccd_step(P, A, Q, T, k, owner_arr[k], lo[k], hi[k])
-        after = np.linalg.norm(P[:, -1] - T, axis=-1)
-        pos3[active], axes[active], qc[active] = P, A, Q
-        iterations[active] = it
-        residual[active] = after
-        stalled = (np.abs(before - after) <= 1e-3 * tol) & (after > tol)
-        # A straight limb pointing at a nearer target is a fixed point of CCD (every
-        # rotation is zero); so is a joint held at a limit. Kick such solves toward the
-        # middle of their ranges a few times before giving up.
-        kick = stalled & (kicks[active] < max_kicks)
-        if kick.any():
-            ka = active[kick]
-            qk = qc[ka]
-            qk = qk + 0.5 * (mid - qk)
-            qc[ka] = qk
-            kicks[ka] += 1
-            q[ka[:, None], dofs_arr] = qk
-            pos_k, axes_k = _chain_state_of(rig, idx, dofs, q[ka], rp[ka], rr[ka])
-            # then turn the root-most hinges to point the bent chain at the target
-            for k in range(min(len(dofs), rig.joints[idx[0]].n_dof)):
-                _ccd_step(pos_k, axes_k, qk, t3[ka], k, 0, lo[k], hi[k])
-            qc[ka] = qk
-            pos3[ka] = pos_k
-            axes[ka] = axes_k
-            residual[ka] = np.linalg.norm(pos_k[:, -1] - t3[ka], axis=-1)
-        active = active[(after > tol) & (~stalled | kick)]
+
+    holder_owner, links, w_end, (b0, w0, p0) = _chain_frames(rig, idx, dofs, q, rp, rr)
+    g0 = np.einsum("ij,bkj,bk->ib", b0, np.broadcast_to(w0, (b, 3, 3)), t - p0)
+    root_dofs = [k for k in range(len(dofs)) if owner[k] == 0]
+    qc, iterations, residual = _ccd_spatial(holder_owner, links, w_end, g0, q[:, dofs], lo, hi,
+                                            tol, int(max_iter), root_dofs)
     q[:, dofs] = qc
-    reached = residual <= tol
-    return IKResult(q, residual, iterations, reached)
+    return IKResult(q, residual, iterations, residual <= tol)
 
 
 def _ccd_planar(pos3, signs, owner, q, t, lo, hi, tol, max_iter, iterations, residual):
@@ -300,63 +278,310 @@ def _ccd_planar(pos3, signs, owner, q, t, lo, hi, tol, max_iter, iterations, res
     return Q
 
 
-def _ccd_step(P, A, Q, T, k, ci, lo, hi) -> None:
-    """One CCD rotation of dof ``k`` (of chain joint ``ci``), in place.
+_CHUNK = 8192  # solves per numpy call in the 3D CCD sweeps (keeps temporaries in cache)
+_SNAP = 1e-14  # shared transform entries this close to 0 or ±1 are taken as exact
 
-    ``P (B, n_chain, 3)`` chain joint positions (last = end), ``A (B, n_dofs, 3)`` world hinge
-    axes, ``Q (B, n_dofs)`` angles, ``T (B, 3)`` targets. The angle between ``end - joint``
-    and ``target - joint`` (both projected normal to the axis; the dot product gives its
-    cosine, the cross product its sign) is added, clamped to ``[lo, hi]``.
+
+def _entry(x):
+    """A transform entry: an exact float when every solve shares it, else an array (W,)."""
+    x = np.asarray(x, dtype=float)
+    if x.ndim == 0 or np.all(np.abs(x - x[0]) <= 1e-12):
+        v = float(x if x.ndim == 0 else x[0])
+        for exact in (0.0, 1.0, -1.0):
+            if abs(v - exact) <= _SNAP:
+                return exact
+        return v
+    return np.ascontiguousarray(x)
+
+
+def _axis_basis(u: np.ndarray) -> np.ndarray:
+    """Rotation B (3, 3) with ``B @ u = e_z`` (a signed permutation for a coordinate axis)."""
+    u = u / np.linalg.norm(u)
+    i = int(np.argmax(np.abs(u)))
+    if abs(abs(u[i]) - 1.0) <= 1e-12:
+        s = float(np.sign(u[i]))
+        b = np.zeros((3, 3))
+        b[0, (i + 1) % 3] = 1.0
+        b[1, (i + 2) % 3] = s
+        b[2, i] = s
+        return b
+    b1 = np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))])
+    b1 /= np.linalg.norm(b1)
+    return np.stack([b1, np.cross(u, b1), u])
+
+
+def _chain_frames(rig, idx, dofs, q, rp, rr):
+    """The frame-to-frame transforms of a 3D CCD chain (see :func:`_ccd_spatial`), from the
+    starting poses ``q (B, n_dof)``, ``rp``, ``rr``.
+
+    Returns ``(owner, links, w_end, (b0, w0, p0))``: ``owner[k]`` the index, among the chain
+    joints that have dofs, of dof ``k``'s joint; ``links[k] = (N_k, o_k)`` the rotation
+    (3x3 nested list) and offset (triple) taking dof ``k + 1``'s frame to dof ``k``'s,
+    ``o_k`` the bone to the next joint when ``k`` is its joint's last dof, else 0; ``w_end``
+    the end in the last dof's frame; ``b0`` dof 0's axis basis, ``w0 (b, 3, 3)`` and ``p0
+    (b, 3)`` the world frame (before its dofs) and position of dof 0's joint. Entries are
+    floats when every solve shares them.
     """
-    a = A[:, k]
-    pj = P[:, ci]
-    v1 = P[:, -1] - pj
-    v2 = T - pj
-    v1 = v1 - a * np.einsum("bj,bj->b", v1, a)[:, None]
-    v2 = v2 - a * np.einsum("bj,bj->b", v2, a)[:, None]
-    ang = np.arctan2(np.einsum("bj,bj->b", _cross(v1, v2), a), np.einsum("bj,bj->b", v1, v2))
-    new = np.clip(Q[:, k] + ang, lo, hi)
-    delta = new - Q[:, k]
-    Q[:, k] = new
-    down = P[:, ci + 1:] - pj[:, None]
-    P[:, ci + 1:] = pj[:, None] + _rotate(down, a, delta)
-    if k + 1 < A.shape[1]:
-        A[:, k + 1:] = _rotate(A[:, k + 1:], a, delta)
+    same = len(q) > 1 and np.all(q == q[0]) and np.all(rp == rp[0]) and np.all(rr == rr[0])
+    kin = rig.fk(q[:1], rp[:1], rr[:1]) if same else rig.fk(q, rp, rr)
+    pos, rot = kin.positions, kin.rotations  # (b, n, 3), (b, n, 3, 3)
+    holders = [i for i in idx[:-1] if rig.joints[i].n_dof]
+    owner, bases = [], []
+    for ci, i in enumerate(holders):
+        for d in range(rig.joints[i].n_dof):
+            owner.append(ci)
+            bases.append(_axis_basis(rig.axes[rig.dof_start[i] + d]))
 
-
-def _chain_state_of(rig, idx, dofs, q, rp, rr):
-    """:func:`_chain_state` of poses ``(q, rp, rr)``; when every row is the same pose (the
-    usual start), FK runs once and is broadcast."""
-    if len(q) > 1 and np.all(q == q[0]) and np.all(rp == rp[0]) and np.all(rr == rr[0]):
-        kin = rig.fk(q[:1], rp[:1], rr[:1])
-        pos, axes = _chain_state(rig, kin, idx, dofs, q[:1], rr[:1])
-        b = len(q)
-        return (np.repeat(pos, b, axis=0), np.repeat(axes, b, axis=0))
-    return _chain_state(rig, rig.fk(q, rp, rr), idx, dofs, q, rr)
-
-
-def _chain_state(rig, kin, idx, dofs, q, root_rotation):
-    """Chain joint positions (B, P, 3) and world hinge axes (B, n_dofs, 3) of a pose."""
-    b = q.shape[0]
-    pos = kin.positions[:, idx]
-    if rig.dim == 2:
-        pos3 = np.concatenate([pos, np.zeros(pos.shape[:-1] + (1,))], -1)
-        axes = np.zeros((b, len(dofs), 3))
-        axes[:, :, 2] = rig.axes[dofs, 2]
-        return pos3, axes
-    axes = np.empty((b, len(dofs), 3))
-    k = 0
-    for i in idx[:-1]:
-        j = rig.joints[i]
+    def pre(i):
+        """World frame of joint i before its own dofs (b, 3, 3)."""
         p = rig.parent_index[i]
-        r = kin.rotations[:, p] if p >= 0 else rotvec_to_matrix(root_rotation)
-        if j.rotation:
-            r = r @ rotvec_to_matrix(np.array(j.rotation))
-        for ax in j.dofs:
-            axes[:, k] = r @ np.array(ax)
-            r = r @ axis_angle_matrix(np.array(ax), q[:, dofs[k]])
-            k += 1
-    return pos.copy(), axes
+        r = rot[:, p] if p >= 0 else rotvec_to_matrix(rr[:1] if same else rr)
+        if rig.joints[i].rotation:
+            r = r @ rotvec_to_matrix(np.array(rig.joints[i].rotation))
+        return r
+
+    links = []
+    for k in range(len(owner) - 1):
+        bk, bn = bases[k], bases[k + 1]
+        if owner[k + 1] == owner[k]:
+            n = (bk @ bn.T)[None]
+            o = np.zeros((1, 3))
+        else:
+            ja, jb = holders[owner[k]], holders[owner[k + 1]]
+            ft = np.swapaxes(rot[:, ja], -1, -2)
+            n = bk @ (ft @ pre(jb)) @ bn.T
+            o = np.einsum("ij,bjk,bk->bi", bk, ft, pos[:, jb] - pos[:, ja])
+        links.append(([[_entry(n[:, a, c]) for c in range(3)] for a in range(3)],
+                      [_entry(o[:, a]) for a in range(3)]))
+    jl = holders[-1]
+    w = np.einsum("ij,bkj,bk->bi", bases[-1], rot[:, jl], pos[:, idx[-1]] - pos[:, jl])
+    return owner, links, [_entry(w[:, a]) for a in range(3)], (bases[0], pre(holders[0]),
+                                                               pos[:, holders[0]])
+
+
+def _zero(x) -> bool:
+    return isinstance(x, float) and x == 0.0
+
+
+def _lin(terms):
+    """Σ c·v over ``terms [(c, v)]``, skipping exact zeros and multiplications by ±1."""
+    acc = 0.0
+    for c, v in terms:
+        if _zero(v) or _zero(c):
+            continue
+        if isinstance(c, float) and c in (1.0, -1.0):
+            if _zero(acc):
+                acc = v if c == 1.0 else -v
+            else:
+                acc = acc + v if c == 1.0 else acc - v
+        else:
+            acc = c * v if _zero(acc) else acc + c * v
+    return acc
+
+
+class _Links:
+    """The 3D CCD chain's transforms as calls on triples of arrays (or exact floats)."""
+
+    def __init__(self, links, w_end):
+        self.links, self.w_end = links, w_end
+        self.per_row = any(isinstance(x, np.ndarray) for m, o in links
+                           for x in [*(y for r in m for y in r), *o]) or any(
+            isinstance(x, np.ndarray) for x in w_end)
+        # nonzero terms of N_k (up) and N_kᵀ (down), row by row
+        self.up = [[[(m[i][j], j) for j in range(3) if not _zero(m[i][j])] for i in range(3)]
+                   for m, _ in links]
+        self.down = [[[(m[j][i], j) for j in range(3) if not _zero(m[j][i])] for i in range(3)]
+                     for m, _ in links]
+
+    def select(self, rows) -> _Links:
+        """The transforms of the solves ``rows`` (an index array or slice)."""
+        if not self.per_row:
+            return self
+
+        def pick(x):
+            return x[rows] if isinstance(x, np.ndarray) else x
+
+        links = [([[pick(y) for y in r] for r in m], [pick(y) for y in o])
+                 for m, o in self.links]
+        return _Links(links, [pick(x) for x in self.w_end])
+
+    def end(self, c, s):
+        """The end in the last dof's frame, turned by that dof."""
+        x, y, z = self.w_end
+        return [_lin([(c, x), (-1.0, _lin([(s, y)]))]), _lin([(s, x), (c, y)]), z]
+
+    def carry_up(self, c, s, k, e):
+        """``e`` from dof ``k + 1``'s frame to dof ``k``'s (dof ``k`` at cos ``c``, sin
+        ``s``): ``Rz(q_k) (o_k + N_k e)``."""
+        o = self.links[k][1]
+        x, y, z = (_lin([*((cf, e[j]) for cf, j in row), (1.0, oi)])
+                   for row, oi in zip(self.up[k], o, strict=True))
+        return [_lin([(c, x), (-1.0, _lin([(s, y)]))]), _lin([(s, x), (c, y)]), z]
+
+    def carry_down(self, c, s, k, g):
+        """``g`` from dof ``k``'s frame to dof ``k + 1``'s: ``N_kᵀ (Rz(-q_k) g - o_k)``."""
+        o = self.links[k][1]
+        x = _lin([(c, g[0]), (s, g[1]), (-1.0, o[0])])
+        y = _lin([(c, g[1]), (-1.0, _lin([(s, g[0])])), (-1.0, o[1])])
+        v = (x, y, _lin([(1.0, g[2]), (-1.0, o[2])]))
+        return [_lin([(cf, v[j]) for cf, j in row]) for row in self.down[k]]
+
+
+def _full(x, shape) -> np.ndarray:
+    return x if isinstance(x, np.ndarray) and x.shape == shape else np.full(shape, x)
+
+
+def _ccd_spatial(owner, links, w_end, g0, q, lo, hi, tol, max_iter, root_dofs):
+    """CCD in 3D, each hinge worked in its own frame (the 3D fast path of :func:`ccd`).
+
+    Dof ``k``'s frame is its joint's frame before the dof turns, re-based so that the hinge
+    axis is +z. In it the end of the chain relative to the joint, ``e``, and the target
+    relative to the joint, ``g``, give Lander's CCD angle in closed form,
+    ``atan2(e_x g_y - e_y g_x, e_x g_x + e_y g_y)`` (the angle between their projections
+    normal to the axis); its cosine and sine are those two terms over their norm (trig runs
+    only where a limit clipped the turn), and turning the dof rotates ``e`` in the x-y plane.
+    A sweep carries ``g`` from the root toward the end through the constant frame-to-frame
+    transforms, then goes from the end toward the root turning each dof and carrying ``e``
+    up, so nothing is rebuilt between sweeps and coordinate-axis hinges cost no matrix
+    products. Frames are rotations, so ``|e - g|`` in dof 0's frame is the world residual.
+    The working set goes through numpy in cache-sized chunks; solves that converge or give
+    up leave it.
+
+    ``q (B, n_dofs)`` chain angles, ``g0 (3, B)`` targets in dof 0's frame, ``lo, hi
+    (n_dofs,)`` limits, ``root_dofs`` the dofs a kick re-aims; ``owner``, ``links``,
+    ``w_end`` from :func:`_chain_frames`. Returns ``(q, iterations, residual)``.
+    """
+    b, nd = q.shape
+    on_axis = (1e-9 * tol) ** 2  # squared distance of the end from a hinge axis, m²
+    ops = _Links(links, w_end)
+
+    def step(Q, C, S, e, g, k):
+        """Turn dof k toward the target (within its limits); returns the turned e."""
+        qk = Q[k]
+        ex, ey, ez = _full(e[0], qk.shape), _full(e[1], qk.shape), e[2]
+        gx, gy = _full(g[0], qk.shape), _full(g[1], qk.shape)
+        crs = ex * gy - ey * gx
+        dot = ex * gx + ey * gy
+        ang = np.arctan2(crs, dot)
+        h = np.hypot(crs, dot)
+        # the end (or the target) on the hinge axis: no turn moves the end, so none is made
+        # (the angle would be round-off)
+        flat = np.flatnonzero((ex * ex + ey * ey <= on_axis) | (h == 0.0))
+        if flat.size:
+            ang[flat], h[flat], crs[flat], dot[flat] = 0.0, 1.0, 0.0, 1.0
+        free = qk + ang
+        new = np.minimum(np.maximum(free, lo[k]), hi[k])
+        c = dot / h
+        s = crs / h
+        ck, sk = C[k], S[k]
+        cn = ck * c - sk * s
+        sn = sk * c + ck * s
+        clipped = np.flatnonzero(new != free)
+        if clipped.size:
+            delta = new[clipped] - qk[clipped]
+            c[clipped], s[clipped] = np.cos(delta), np.sin(delta)
+            cn[clipped], sn[clipped] = np.cos(new[clipped]), np.sin(new[clipped])
+        Q[k], C[k], S[k] = new, cn, sn
+        return [c * ex - s * ey, s * ex + c * ey, ez]
+
+    def ends(ops, C, S):
+        """``e`` in every dof's frame, from the end toward the root."""
+        es = [None] * nd
+        es[-1] = ops.end(C[-1], S[-1])
+        for k in range(nd - 2, -1, -1):
+            es[k] = ops.carry_up(C[k], S[k], k, es[k + 1])
+        return es
+
+    def sweep(ops, Q, C, S, G0):
+        """One CCD pass from the end to the root; returns the residual (W,)."""
+        gs = [G0]
+        for k in range(nd - 1):
+            gs.append(ops.carry_down(C[k], S[k], k, gs[k]))
+        e = ops.end(C[-1], S[-1])
+        for k in range(nd - 1, -1, -1):
+            e = step(Q, C, S, e, gs[k], k)
+            if k:
+                e = ops.carry_up(C[k - 1], S[k - 1], k - 1, e)
+        return distance(e, G0)
+
+    def distance(e, g):
+        d = [_lin([(1.0, a), (-1.0, b_)]) for a, b_ in zip(e, g, strict=True)]
+        return np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+
+    Q = np.ascontiguousarray(q.T)  # (nd, W)
+    C, S = np.cos(Q), np.sin(Q)
+    G0 = np.ascontiguousarray(g0)  # (3, W)
+    ids = np.arange(b)
+    res = distance(ends(ops, C, S)[0], G0)
+    kicks = np.zeros(b, dtype=int)
+    q_out = q.copy()
+    iterations = np.zeros(b, dtype=int)
+    residual = res.copy()
+    live = res > tol
+    mid = (0.5 * (lo + hi))[:, None]
+    it = 0
+    for it in range(1, max_iter + 1):
+        if not live.any():
+            it -= 1
+            break
+        before = res
+        w = Q.shape[1]
+        after = np.empty(w)
+        for c0 in range(0, w, _CHUNK):
+            sl = slice(c0, c0 + _CHUNK)
+            after[sl] = sweep(ops.select(sl), Q[:, sl], C[:, sl], S[:, sl], G0[:, sl])
+        stalled = (np.abs(before - after) <= 1e-3 * tol) & (after > tol) & live
+        kick = stalled & (kicks < 3)
+        res = after.copy()
+        if kick.any():
+            # a straight limb pointing at a nearer target, or a joint held at a limit, is a
+            # fixed point of CCD: bend every dof halfway to mid-range, re-aim the root joint
+            sub = np.flatnonzero(kick)
+            ok = ops.select(sub)
+            Qk = Q[:, sub]
+            Qk += 0.5 * (mid - Qk)
+            Ck, Sk = np.cos(Qk), np.sin(Qk)
+            es = ends(ok, Ck, Sk)
+            gs = [G0[:, sub]]
+            for k in root_dofs:
+                es[k] = step(Qk, Ck, Sk, es[k], gs[k], k)
+                if k < nd - 1:
+                    gs.append(ok.carry_down(Ck[k], Sk[k], k, gs[k]))
+            for k in range(root_dofs[-1] - 1 if root_dofs else -1, -1, -1):
+                es[k] = ok.carry_up(Ck[k], Sk[k], k, es[k + 1])
+            Q[:, sub], C[:, sub], S[:, sub] = Qk, Ck, Sk
+            res[sub] = distance(es[0], gs[0])
+            kicks[sub] += 1
+        done = live & ((after <= tol) | (stalled & ~kick))
+        if done.any():
+            di = np.flatnonzero(done)
+            q_out[ids[di]] = Q[:, di].T
+            residual[ids[di]] = after[di]
+            iterations[ids[di]] = it
+            live[di] = False
+            if np.count_nonzero(live) < 0.9 * live.size:
+                Q, C, S, G0 = Q[:, live], C[:, live], S[:, live], G0[:, live]
+                ops = ops.select(live)
+                ids, res, kicks = ids[live], res[live], kicks[live]
+                live = live[live]
+    if live.any():
+        li = np.flatnonzero(live)
+        q_out[ids[li]] = Q[:, li].T
+        residual[ids[li]] = res[li]
+        iterations[ids[li]] = it
+    return q_out, iterations, residual
+
+
+def _chain_points(rig, idx, q, rp, rr) -> np.ndarray:
+    """Chain joint positions (B, P, 3) of poses ``(q, rp, rr)`` (2D points get z = 0); when
+    every row is the same pose (the usual start), FK runs once and is broadcast."""
+    if len(q) > 1 and np.all(q == q[0]) and np.all(rp == rp[0]) and np.all(rr == rr[0]):
+        pos = np.repeat(rig.fk(q[:1], rp[:1], rr[:1]).positions[:, idx], len(q), axis=0)
+    else:
+        pos = rig.fk(q, rp, rr).positions[:, idx]
+    if rig.dim == 2:
+        pos = np.concatenate([pos, np.zeros(pos.shape[:-1] + (1,))], -1)
+    return pos
 
 
 def two_bone(l1, l2, targets) -> tuple[np.ndarray, np.ndarray]:
@@ -387,8 +612,10 @@ def two_bone(l1, l2, targets) -> tuple[np.ndarray, np.ndarray]:
     if t.shape[-1:] != (2,):
         raise JumpLabError(f"targets must have shape (..., 2), got {t.shape}")
     l1, l2 = float(l1), float(l2)
-    if not (l1 > 0 and l2 > 0):
-        raise JumpLabError(f"bone lengths must be positive, got {l1}, {l2}")
+    if not (np.isfinite(l1) and np.isfinite(l2) and l1 > 0 and l2 > 0):
+        raise JumpLabError(f"bone lengths must be positive and finite, got {l1}, {l2}")
+    if not np.all(np.isfinite(t)):
+        raise JumpLabError("targets must be finite, got NaN or inf")
     d2 = np.sum(t * t, axis=-1)
     cosk = np.clip((d2 - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0)
     knee = np.arccos(cosk)
@@ -476,11 +703,9 @@ def plant_feet(
     if trunk_lean is not None and root_rotation is not None:
         raise JumpLabError("give trunk_lean or root_rotation, not both")
     if root_rotation is not None:
-        rr = np.asarray(root_rotation, dtype=float)
-        rr = np.broadcast_to(rr, (b,) if dim == 2 else (b, 3)).copy()
+        rr = _broadcast("root_rotation", root_rotation, (b,) if dim == 2 else (b, 3))
     else:
-        lean = np.zeros(b) if trunk_lean is None else np.broadcast_to(
-            np.asarray(trunk_lean, dtype=float), (b,)).copy()
+        lean = np.zeros(b) if trunk_lean is None else _broadcast("trunk_lean", trunk_lean, (b,))
         if dim == 2:
             rr = -lean
         else:
@@ -488,8 +713,10 @@ def plant_feet(
             rr[:, 2] = -lean
     if not np.all(np.isfinite(rr)):
         raise JumpLabError("trunk_lean / root_rotation must be finite")
-    q = np.zeros(rig.n_dof) if angles is None else np.asarray(angles, dtype=float)
-    q = np.array(np.broadcast_to(q, (b, rig.n_dof)))
+    q = _broadcast("angles", np.zeros(rig.n_dof) if angles is None else angles,
+                   (b, rig.n_dof))
+    if not np.all(np.isfinite(q)):
+        raise JumpLabError("angles must be finite, got NaN or inf")
     rest = rig.fk()
     for leg in rig.legs:
         _leg_check(rig, leg)

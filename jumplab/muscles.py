@@ -35,6 +35,8 @@ from typing import TYPE_CHECKING, Literal, NamedTuple
 
 import numpy as np
 
+from .errors import JumpLabError
+
 if TYPE_CHECKING:  # pragma: no cover
     from .skeleton import Rig
 
@@ -203,9 +205,25 @@ def muscle_angles(rig: Rig, angles) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., n_muscles)
+
+    Raises
+    ------
+    JumpLabError
+        If ``angles`` is not ``(..., n_dof)`` for this rig or not finite.
+
+    >>> import jumplab as jl
+    >>> rig = jl.humanoid_2d()
+    >>> q = np.zeros(rig.n_dof); q[rig.dof_index("knee_l")] = 0.5
+    >>> float(muscle_angles(rig, q)[[m.name for m in rig.muscles].index("knee_l")])
+    0.5
     """
     t = _table(rig)
     q = np.asarray(angles, dtype=float)
+    if q.ndim == 0 or q.shape[-1] != rig.n_dof:
+        raise JumpLabError(f"angles must have shape (..., {rig.n_dof}) for this rig, got "
+                           f"{q.shape}")
+    if not np.all(np.isfinite(q)):
+        raise JumpLabError("angles must be finite, got NaN or inf")
     return t.theta0 + q[..., t.dof]
 
 
@@ -262,8 +280,6 @@ def torques(rig: Rig, angles, form: Literal["true", "seed"] = "true") -> np.ndar
     elif form == "seed":
         lever = 0.5 * (t.r1 + t.r2)
     else:
-        from .errors import JumpLabError
-
         raise JumpLabError(f"torque form must be 'true' or 'seed', got {form!r}")
     return -t.k * delta * lever
 

@@ -64,7 +64,13 @@ _BALL_AHEAD_OF_ANKLE = 0.50  # ball of the foot (toe joint) this fraction ahead 
 
 
 def _check_body(height: float, mass: float) -> tuple[float, float]:
-    h, m = float(height), float(mass)
+    def number(field: str, value) -> float:
+        try:
+            return float(value)
+        except (TypeError, ValueError) as exc:
+            raise RigError(field, f"{field} must be a number, got {value!r}") from exc
+
+    h, m = number("height", height), number("mass", mass)
     if not (math.isfinite(h) and 0.3 <= h <= 3.0):
         raise RigError("height", f"height must be between 0.3 and 3.0 m, got {height!r}")
     if not (math.isfinite(m) and 1.0 <= m <= 500.0):

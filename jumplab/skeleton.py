@@ -304,6 +304,8 @@ def rotvec_to_matrix(rotvec) -> np.ndarray:
 
 
 def _toposort(joints: tuple[Joint, ...]) -> tuple[Joint, ...]:
+    if not joints:
+        raise RigError("joints", "a rig needs at least one joint, got none")
     names = [j.name for j in joints]
     seen: set[str] = set()
     for j in joints:

@@ -154,3 +154,19 @@ def test_bad_input():
         bal.support_polygon(np.full((3, 2), np.nan))
     with pytest.raises(jl.JumpLabError, match="method"):
         bal.support_polygon(np.zeros((3, 2)), method="circle")
+
+
+def test_com_must_match_the_contacts():
+    cp3 = RIG3.contact_points()
+    for f in (bal.balance_error, bal.is_balanced, bal.balance_margin):
+        with pytest.raises(jl.JumpLabError, match="com must have shape"):
+            f([0.0, 1.0], cp3)  # a 2D CoM against 3D contacts
+        with pytest.raises(jl.JumpLabError, match="finite"):
+            f([np.nan, 1.0, 0.0], cp3)
+    poly = bal.support_polygon(cp3)
+    with pytest.raises(jl.JumpLabError, match="ground dimension"):
+        bal.inside_polygon(poly, [0.0, 1.0, 0.0])
+    with pytest.raises(jl.JumpLabError, match="finite"):
+        bal.inside_polygon(poly, [np.nan, 0.0])
+    with pytest.raises(jl.JumpLabError, match="finite"):
+        bal.ground_projection([0.0, np.inf])

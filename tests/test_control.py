@@ -67,3 +67,13 @@ def test_agrees_with_equations_module():
     kd_c = rng.uniform(0, 10, 200)
     np.testing.assert_allclose([ctl.kd_discrete(a, b) for a, b in zip(kd_c, dt, strict=True)],
                                eq.discrete_derivative_gain(kd_c, dt), rtol=1e-12)
+
+
+def test_nan_refused():
+    with pytest.raises(jl.JumpLabError, match="error must be finite"):
+        ctl.pd_output(np.nan, 0.0, 1.0, 1.0)
+    with pytest.raises(jl.JumpLabError, match="kd must be finite"):
+        ctl.pd_output(1.0, 0.0, 1.0, np.inf)
+    pd = ctl.PDController(kp=1.0, kd=1.0)
+    with pytest.raises(jl.JumpLabError, match="finite"):
+        pd(np.array([1.0, np.nan]))

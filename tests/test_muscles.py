@@ -161,3 +161,31 @@ def test_rig_muscles_agree_with_equations():
     np.testing.assert_allclose(mu.torques(rig, q, form="seed"),
                                -eq.seed_torque(0.5 * (t.r1 + t.r2), mu.forces(rig, q)),
                                rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("rig", [RIG, RIG3], ids=["2d", "3d"])
+def test_default_extensors_at_hip_knee_ankle_of_each_leg(rig):
+    names = [m.name for m in rig.muscles]
+    for side in "lr":
+        for joint in ("hip", "knee", "ankle"):
+            name = f"{joint}_{side}"
+            m = rig.muscles[names.index(name)]
+            assert m.joints[1] == name and m.dof == 0
+            q = np.zeros((2, rig.n_dof))
+            q[1, rig.dof_index(name)] = 0.4  # bend that joint only
+            i = names.index(name)
+            # bending compresses it, stores energy and it pushes back toward straight
+            assert mu.compressions(rig, q)[1, i] > 0 and mu.energies(rig, q)[1, i] > 0
+            assert mu.forces(rig, q)[1, i] > 0
+            assert mu.torques(rig, q)[1, i] < 0 and mu.torques(rig, q, form="seed")[1, i] < 0
+            others = [j for j in range(len(names)) if j != i]
+            np.testing.assert_allclose(mu.compressions(rig, q)[1, others], 0.0, atol=1e-15)
+
+
+@pytest.mark.parametrize("f", [mu.lengths, mu.compressions, mu.forces, mu.energies,
+                               mu.torques, mu.joint_torques, mu.total_energy])
+def test_bad_angles_refused(f):
+    with pytest.raises(jl.JumpLabError, match="shape"):
+        f(RIG, np.zeros(RIG3.n_dof))  # a 3D pose for the 2D rig
+    with pytest.raises(jl.JumpLabError, match="finite"):
+        f(RIG, np.full(RIG.n_dof, np.nan))

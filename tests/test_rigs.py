@@ -115,3 +115,11 @@ def test_bad_body(kw, field):
     with pytest.raises(jl.RigError) as info:
         jl.humanoid_3d(**kw)
     assert info.value.field == field
+
+
+@pytest.mark.parametrize(("kw", "field"), [({"height": "tall"}, "height"),
+                                           ({"mass": None}, "mass")])
+def test_non_numeric_body_refused(kw, field):
+    with pytest.raises(jl.RigError, match="must be a number") as info:
+        jl.humanoid_2d(**kw)
+    assert info.value.field == field

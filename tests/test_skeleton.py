@@ -267,3 +267,53 @@ def test_fk_throughput_smoke():
     RIG2.fk(q)
     RIG2.com(q)
     assert time.perf_counter() - t0 < 2.0  # far below; the benchmark measures it properly
+
+
+def test_rest_rotation_turns_the_frame_before_the_dofs():
+    # 2D: a rest rotation about +z adds to the hinge angle; 3D: R_j = R_p R_rest Π R(a, q)
+    plain = Rig(tuple(_leg()))
+    turned = Rig(tuple(_leg(knee={"rotation": (0.3,)})))
+    q = np.array([0.2, 0.5])
+    np.testing.assert_allclose(turned.fk(q).tips[1], plain.fk(q + [0.0, -0.3]).tips[1],
+                               atol=1e-12)
+    rv = np.array([0.2, -0.4, 0.3])
+    j3 = (Joint("hip", None, (0.0, 1.0, 0.0), 1.0, dofs=((0, 0, 1),)),
+          Joint("knee", "hip", (0.0, -0.5, 0.0), 1.0, dofs=((1, 0, 0),), rotation=tuple(rv),
+                tip=(0.0, -0.5, 0.1)))
+    rig = Rig(j3)
+    q = np.array([0.7, -0.6])
+    kin = rig.fk(q)
+    from jumplab.skeleton import axis_angle_matrix
+
+    r_hip = axis_angle_matrix([0, 0, 1], 0.7)
+    r_knee = r_hip @ rotvec_to_matrix(rv) @ axis_angle_matrix([1, 0, 0], -0.6)
+    np.testing.assert_allclose(kin.rotations[1], r_knee, atol=1e-12)
+    np.testing.assert_allclose(kin.tips[1], kin.positions[1] + r_knee @ [0.0, -0.5, 0.1],
+                               atol=1e-12)
+    back = Rig.from_json(rig.to_json())
+    np.testing.assert_allclose(back.fk(q).tips, kin.tips, atol=0)
+
+
+def test_children_offsets_and_scale_are_exposed():
+    rig = RIG3
+    assert rig.children("knee_l") == ("ankle_l",)
+    assert rig.joint("knee_l").parent == "hip_l"
+    assert rig.joint("knee_l").scale == 1.0 and len(rig.joint("knee_l").offset) == 3
+    assert rig.masses.shape == (rig.n_joints,) and np.all(rig.masses > 0)
+
+
+@pytest.mark.parametrize(
+    ("joints", "field", "message"),
+    [((), "joints", "at least one joint"),
+     ((Joint("a", None, (0.0, 0.0, 0.0, 1.0), 1.0, tip=(0.0, 1.0, 0.0, 0.0)),),
+      "joints['a'].offset", "2 or 3"),
+     ((Joint("a", None, (0.0, 1.0), 1.0, tip=(0.0, 1.0), rotation=(0.1, 0.2)),),
+      "joints['a'].rotation", "components"),
+     ((Joint("a", None, (0.0, 1.0), 1.0, tip=(0.0, 1.0, 0.0)),), "joints['a'].tip",
+      "components"),
+     ((Joint("a", None, (0.0, 1.0), math.inf, tip=(0.0, 1.0)),), "joints['a'].mass", "mass")],
+)
+def test_more_rig_errors_name_the_field(joints, field, message):
+    with pytest.raises(jl.RigError, match=message) as info:
+        Rig(joints)
+    assert info.value.field == field

@@ -16,7 +16,6 @@ import numpy as np
 
 import jumplab as jl
 from benchmarks.table import format_table
-from jumplab.controller.model import rig_model
 from jumplab.controller.reach import max_takeoff_speed, required_speed
 from jumplab.errors import UnreachableTargetError
 
@@ -26,7 +25,9 @@ def grid(dim: int, v_max: float, n_target: int, seed: int = 7) -> np.ndarray:
     rng = np.random.default_rng(seed)
     out = []
     heights = [-0.5, -0.25, 0.0, 0.0, 0.15, 0.3]
-    while len(out) < n_target:
+    for _ in range(1000 * n_target):
+        if len(out) >= n_target:
+            break
         y = heights[len(out) % len(heights)]
         if dim == 2:
             x = rng.uniform(-0.9, 1.4)
@@ -38,6 +39,9 @@ def grid(dim: int, v_max: float, n_target: int, seed: int = 7) -> np.ndarray:
             p = np.array([r * np.cos(a), y, r * np.sin(a)])
         if float(required_speed(p)) <= 0.95 * v_max:
             out.append(p)
+    if len(out) < n_target:
+        raise ValueError(f"only {len(out)} of {n_target} grid targets need at most 0.95 x "
+                         f"{v_max:.3f} m/s")
     return np.array(out)
 
 
@@ -67,11 +71,10 @@ def run(quick: bool) -> str:
     sample_rows = []
     for dim, make in ((2, jl.humanoid_2d), (3, jl.humanoid_3d)):
         rig = make()
-        model = rig_model(rig)
-        v_torque = max_takeoff_speed(model, "torque")
+        v_torque = max_takeoff_speed(rig, "torque")
         targets = grid(dim, v_torque, n_target)
         for method in ("energy", "torque"):
-            v_max = max_takeoff_speed(model, method)
+            v_max = max_takeoff_speed(rig, method)
             jl.plan_jump(rig, targets[0], method=method, n_samples=n_samples)  # warm up
             errs, times, planned = [], [], 0
             for t in targets:

@@ -7,7 +7,6 @@ import pytest
 
 import jumplab as jl
 from jumplab.controller.calibrate import calibrate_stiffness, speed_range
-from jumplab.controller.model import rig_model
 from jumplab.controller.path import estimate_path
 from jumplab.controller.reach import farthest_reachable, max_takeoff_speed, required_speed
 from jumplab.errors import JumpLabError, UnreachableTargetError
@@ -67,6 +66,44 @@ def test_2d_jumps_land_on_target(rig2, method, tol, target):
     order = [s.index for s in m.stages]
     assert order == sorted(order) and set(m.stages) == set(jl.stages.FRAME_STAGES)
     assert np.all(np.isfinite(m.positions))
+
+
+@pytest.mark.parametrize("target", [(-0.6, 0.2), (-0.2, 0.0), (-0.02, 0.0), (-0.02, 0.2),
+                                    (1.35, -0.3)])
+def test_energy_budget_covers_the_refined_takeoff(rig2, target):
+    """Backward and near-vertical jumps take off lower than the standing CoM and need more
+    speed than planned: the crouch is deepened until it stores the refined takeoff's kinetic
+    energy; a long drop whose deep crouch clips a joint limit is solved from another crouch."""
+    jump = jl.plan_jump(rig2, target, method="energy", n_samples=N)
+    assert jump.budget.covers_kinetic
+    assert jump.budget.elastic >= jump.budget.kinetic * (1 - 1e-9)
+    assert jump.landing_error < 1e-3
+
+
+def test_full_budget_covers_the_potential_energy_too(rig2):
+    jump = jl.plan_jump(rig2, (0.5, 0.0), method="energy", n_samples=N, energy_budget="full")
+    assert jump.budget.covers_full and jump.landing_error < 1e-3
+
+
+@pytest.mark.parametrize("method", ["energy", "torque"])
+@pytest.mark.parametrize("target", [(-0.018, -0.3), (0.0, -0.5), (0.0, 0.3)])
+def test_vertical_drops_and_hops_land(rig2, method, target):
+    """A step down needs almost no speed (the torque method's shallowest push is a fraction
+    of a millimetre); a vertical hop onto a platform arrives falling, not on the way up."""
+    jump = jl.plan_jump(rig2, target, method=method, n_samples=N)
+    assert jump.landing_error < 1e-3
+    assert jump.flight.touchdown_velocity[1] < 0
+
+
+def test_arrival_air_time_rule():
+    p = estimate_path(np.zeros(2), [0.0, 0.2], np.zeros(2))
+    lower = np.array([0.0, -0.05])
+    t = float(p.air_time_from(lower))
+    v = p.velocity_from(lower)
+    assert t > p.t_air
+    assert v[1] - 9.81 * t < 0                          # falling at touchdown
+    np.testing.assert_allclose(lower + v * t + [0.0, -0.5 * 9.81 * t * t], [0.0, 0.2],
+                               atol=1e-12)
 
 
 @pytest.mark.parametrize("method", ["energy", "torque"])
@@ -230,6 +267,12 @@ def test_energy_thrust_is_a_real_push(rig2):
     j = jl.plan_jump(rig2, (1.0, 0.0), method="energy", n_samples=N)
     assert j.t_thrust > 0.08
     assert j.windup.pose is not None
+
+
+@pytest.mark.parametrize("target", [(0.5, 0.0), (0.8, 0.0), (1.0, 0.1), (-0.5, 0.0)])
+def test_energy_push_lasts_a_tenth_to_three_tenths_of_a_second(rig2, target):
+    j = jl.plan_jump(rig2, target, method="energy", n_samples=N)
+    assert 0.1 <= j.t_thrust <= 0.3, j.t_thrust
 
 
 def test_calibration_is_reproducible():

@@ -25,6 +25,9 @@ from ..errors import JumpLabError
 __all__ = ["FlightResult", "touchdown_time", "ballistic", "smoothstep", "blend_poses", "fly",
            "BLEND_FRACTION"]
 
+#: Apex shortfall, m, still counted as touching the ground at the apex.
+APEX_TOLERANCE = 1e-7
+
 #: Share of the air time over which the pose blends from takeoff to landing pose.
 BLEND_FRACTION = 0.6
 
@@ -54,6 +57,8 @@ def touchdown_time(com_y: float, v_y: float, com_height: float, ground_y: float,
     """
     c = com_y - ground_y - com_height
     disc = v_y * v_y + 2.0 * g * c
+    if 0 > disc >= -2.0 * g * APEX_TOLERANCE:
+        disc = 0.0                   # the soles touch the ground at the apex (round-off)
     if disc < 0:
         apex = com_y + v_y * v_y / (2 * g) - com_height
         raise JumpLabError(

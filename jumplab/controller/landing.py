@@ -18,7 +18,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import balance
-from ..control import PDController, kd_discrete
 
 __all__ = ["LandingResult", "settle_time", "land", "OMEGA"]
 
@@ -86,16 +85,8 @@ def land(model, touchdown_root, touchdown_velocity, landing, times,
     k = times.shape[0]
     sub = 4
     dt = (times[1] - times[0]) / sub if k > 1 else 1.0 / 240.0
-    pd = PDController(kp=omega**2, kd=kd_discrete(2.0 * omega, dt))
     n_steps = int(np.ceil((times[-1] if k else 0.0) / dt)) + 1
-    x = root_td.copy()
-    track = np.empty((n_steps + 1, model.dim))
-    track[0] = x
-    for i in range(n_steps):
-        u = pd(root_td - x)
-        v = v + u * dt
-        x = x + v * dt
-        track[i + 1] = x
+    track = root_td + model.pd_response(omega, dt, n_steps)[:, 1:] * v
     # the legs cannot lengthen past standing: keep the pelvis at or below its standing height
     track[:, 1] = np.minimum(track[:, 1], root_td[1])
     idx = np.clip(np.rint(times / dt).astype(int), 0, n_steps)

@@ -35,11 +35,14 @@ from .. import muscles as mus
 from ..errors import JumpLabError, RigError
 
 __all__ = ["RigModel", "rig_model", "method_rig", "support_centroid", "LEG_EXTENSION",
-           "TORQUE_METHOD_GAIN"]
+           "TORQUE_METHOD_GAIN", "MIN_PUSH"]
 
 #: Takeoff comes when the hip-ankle distance reaches this share of the leg's length (the knee
 #: then bends about 11°): at full extension the leg's kinematics are singular.
 LEG_EXTENSION = 0.98
+
+#: Shortest push, m, of the torque method's shallowest crouch (:meth:`RigModel.top_height`).
+MIN_PUSH = 5e-4
 
 _CACHE: dict[int, tuple[object, RigModel]] = {}
 
@@ -166,6 +169,21 @@ class RigModel:
                     axis=-1)
         return q, ok
 
+    def kinematics(self, angles, pelvis, rot):
+        """One forward-kinematics pass for poses (B, ...): the :class:`Kinematics` and the
+        limb CoMs (B, n_joints, dim), the latter from the limbs' local CoM offsets
+        (constant per rig, cached) instead of a second FK pass."""
+        kin = self.rig.fk(angles, pelvis, rot)
+        local = self.cache.get("local_coms")
+        if local is None:
+            rest = self.rig.rest_pose()
+            k0 = self.rig.fk(*rest)
+            c0 = self.rig.segment_coms(*rest)
+            local = np.einsum("nji,nj->ni", k0.rotations, c0 - k0.positions)
+            self.cache["local_coms"] = local
+        seg = kin.positions + np.einsum("...nij,nj->...ni", kin.rotations, local)
+        return kin, seg
+
     # ------------------------------------------------------------------ torque chain
     def muscle_acceleration(self, angles, pelvis, rot, form: str = "true",
                             inertia: str = "supported", kin=None, seg=None) -> np.ndarray:
@@ -208,6 +226,43 @@ class RigModel:
         push = (mass * a_theta * r)[..., None] * tang / r[..., None]   # F = m a_θ r
         return push.sum(axis=1) / self.mass
 
+    # ------------------------------------------------------------------ PD responses
+    def pd_response(self, omega: float, dt: float, n_steps: int) -> np.ndarray:
+        """Responses of a unit point mass under the discrete PD controller (kp = ω²,
+        per-step kd = 2ω/dt, explicit steps of ``dt``) toward a fixed set point, shape
+        (n_steps + 1, 2): column 0 the position starting 1 from the set point at rest, column
+        1 the position starting on it with unit velocity. The system is linear, so any start
+        offset e0 and velocity v0 give x(t) = set point + e0 r_0(t) + v0 r_1(t); the
+        responses are cached per (ω, dt, n_steps).
+
+        >>> import jumplab as jl
+        >>> r = rig_model(jl.humanoid_2d()).pd_response(10.0, 1 / 240, 480)
+        >>> r.shape, bool(abs(r[-1, 0]) < 1e-3 and abs(r[-1, 1]) < 1e-3)
+        ((481, 2), True)
+        """
+        key = ("pd", float(omega), float(dt), int(n_steps))
+        hit = self.cache.get(key)
+        if hit is not None:
+            return hit
+        from ..control import PDController, kd_discrete
+
+        pd = PDController(kp=omega**2, kd=kd_discrete(2.0 * omega, dt))
+        x = np.array([1.0, 0.0])
+        v = np.array([0.0, 1.0])
+        out = np.empty((int(n_steps) + 1, 2))
+        out[0] = x
+        for i in range(int(n_steps)):
+            u = pd(-x)
+            v = v + u * dt
+            x = x + v * dt
+            out[i + 1] = x
+        out.setflags(write=False)
+        if len(self.cache) > 256:
+            for k in [k for k in self.cache if isinstance(k, tuple) and k[0] == "pd"]:
+                del self.cache[k]
+        self.cache[key] = out
+        return out
+
     # ------------------------------------------------------------------ thrust line
     def extension_distance(self, pelvis, direction) -> np.ndarray:
         """Distance s along unit ``direction`` (B, dim) from ``pelvis`` (B, dim) at which the
@@ -226,6 +281,35 @@ class RigModel:
             s = -bq + np.sqrt(disc)
             out = np.minimum(out, np.maximum(s, 0.0))
         return out
+
+    def top_height(self, pelvis, direction, push: float = MIN_PUSH) -> np.ndarray:
+        """Highest pelvis height (keeping the ground position of ``pelvis`` (B, dim)) from
+        which a push along unit ``direction`` (B, dim) still lasts ``push`` metres before the
+        legs extend, shape (B,): the shallowest crouch of the torque method, whose speed
+        grows with the push's length (the hip after the push on the sphere of reach about
+        the ankle, solved for the height; the lowest over the legs).
+
+        >>> import jumplab as jl
+        >>> m = rig_model(jl.humanoid_2d())
+        >>> p = m.standing_pelvis[None]
+        >>> y = m.top_height(p, np.array([[0.0, 1.0]]), 0.01)
+        >>> q = p.copy(); q[0, 1] = y[0]
+        >>> round(float(m.extension_distance(q, np.array([[0.0, 1.0]]))[0]), 6)
+        0.01
+        """
+        p = np.asarray(pelvis, dtype=float)
+        d = np.asarray(direction, dtype=float)
+        top = np.full(p.shape[0], self.extended_height)
+        for h_off, ank, length in zip(self.hip_offsets, self.ankles, self.leg_length,
+                                      strict=True):
+            # the hip after the push, p + h_off + push d, on the sphere |. - ank| = lim
+            w = p + h_off - ank + push * d
+            w[:, 1] = 0.0
+            lim = LEG_EXTENSION * length
+            r2 = lim * lim - np.sum(w * w, axis=-1)
+            y = np.sqrt(np.maximum(r2, 0.0)) - (h_off[1] - ank[1]) - push * d[:, 1]
+            top = np.minimum(top, np.where(r2 > 0, y, self.crouch_low))
+        return np.clip(top, self.crouch_low, self.extended_height)
 
 
 def rig_model(rig) -> RigModel:

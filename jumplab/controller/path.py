@@ -33,7 +33,12 @@ __all__ = [
     "check_vector",
     "check_positive",
     "MIN_AIR_TIME",
+    "DESCENT_SPEED",
 ]
+
+#: Least vertical speed, m/s, of the CoM's descent at touchdown (see
+#: :meth:`PathEstimate.air_time_from`).
+DESCENT_SPEED = 0.05
 
 #: Shortest air time planned, s: below it the feet barely leave the ground.
 MIN_AIR_TIME = 0.05
@@ -154,11 +159,39 @@ class PathEstimate:
         """|v0|, m/s."""
         return float(np.linalg.norm(self.v0))
 
+    def air_time_from(self, takeoff_com: np.ndarray) -> np.ndarray:
+        """Air time from ``takeoff_com`` (shape (..., dim)), shape (...): :attr:`t_air`, or
+        longer where the CoM would still be rising when it reaches :attr:`touchdown_com`.
+
+        The takeoff point the thrust simulates is not the estimated one; for a near-vertical
+        jump onto a platform the planned air time from a lower takeoff point would meet the
+        touchdown point on the way up, where the feet pass the platform's height instead of
+        coming down onto it. The air time is then lengthened so the CoM arrives falling at
+        :data:`DESCENT_SPEED`: t = (v_d + sqrt(v_d² + 2 g Δy)) / g.
+
+        >>> p = estimate_path(np.zeros(2), np.array([0.0, 0.2]), np.zeros(2))
+        >>> t = float(p.air_time_from(np.array([0.0, -0.05])))
+        >>> bool(t > p.t_air), round(0.25 / t - 9.81 * t / 2, 6) == -DESCENT_SPEED
+        (True, True)
+        """
+        x0 = np.asarray(takeoff_com, dtype=float)
+        dy = np.maximum(self.touchdown_com[1] - x0[..., 1], 0.0)
+        vd = DESCENT_SPEED
+        t_fall = (vd + np.sqrt(vd * vd + 2.0 * self.g * dy)) / self.g
+        return np.maximum(self.t_air, t_fall)
+
     def velocity_from(self, takeoff_com: np.ndarray) -> np.ndarray:
-        """Takeoff velocity that lands the CoM on :attr:`touchdown_com` after :attr:`t_air`
-        when it takes off from ``takeoff_com`` (shape (..., dim)) instead."""
-        dx = self.touchdown_com - np.asarray(takeoff_com, dtype=float)
-        return dx / self.t_air - 0.5 * self.gravity * self.t_air
+        """Takeoff velocity that lands the CoM on :attr:`touchdown_com` when it takes off from
+        ``takeoff_com`` (shape (..., dim)) instead, after :meth:`air_time_from`.
+
+        >>> p = estimate_path(np.zeros(2), np.array([1.0, 0.0]), np.zeros(2))
+        >>> bool(np.allclose(p.velocity_from(p.takeoff_com), p.v0))
+        True
+        """
+        x0 = np.asarray(takeoff_com, dtype=float)
+        t = self.air_time_from(x0)[..., None]
+        dx = self.touchdown_com - x0
+        return dx / t - 0.5 * self.gravity * t
 
     def positions(self, times) -> np.ndarray:
         """Planned CoM at ``times`` (shape (n,)) after takeoff, shape (n, dim)."""

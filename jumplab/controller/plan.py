@@ -289,79 +289,12 @@ def plan_jump(
     visited.append(stage)
     win = wu.choose_windup(model, path, method=method, n_samples=n, seed=int(seed),
                            budget=energy_budget, **opts)
-    if method == "energy":
-        dv = path.v0 - path.v_initial
-        needed = 0.5 * model.mass * float(dv @ dv)
-        if energy_budget == "full":
-            needed += model.mass * g * max(model.extended_height - win.pelvis[1], 0.0)
-        height, lean, stored = wu.energy_depth(model, win.pelvis, needed)
-        pelvis = win.pelvis.copy()
-        pelvis[1] = height
-        if stored < needed:
-            # the chosen sample's ground position cannot crouch deep enough: crouch above the
-            # standing pelvis, where the rig's greatest takeoff speed was measured
-            pelvis = model.standing_pelvis.copy()
-            height, lean, stored = wu.energy_depth(model, pelvis, needed)
-            pelvis[1] = height
-        if stored < needed * (1.0 - 1e-9):
-            raise UnreachableTargetError(
-                tgt, farthest_reachable(model.standing_com, tgt, v_max, g=g), v_max,
-                f"the deepest balanced crouch stores {stored:.1f} J of the {needed:.1f} J "
-                "this jump needs",
-            )
-    else:
-        def torque_start(ground):
-            start = ground.copy()
-            _, lean0, _ = wu._pose_at(model, start[None])
-            start[1] = wu.torque_depth(model, path, start, float(lean0[0]), path.v0,
-                                       float(np.linalg.norm(path.v0)), **opts)
-            _, lean_a, _ = wu._pose_at(model, start[None])
-            return start, float(lean_a[0])
-
-        pelvis, lean = torque_start(win.pelvis)
 
     # ---------------------------------------------------------------- 3. thrust
     stage = advance(stage, Stage.THRUST)
     visited.append(stage)
-    if method == "energy":
-        try:
-            thr = solve_thrust(model, path, pelvis, lean, method="energy",
-                               takeoff_speed=path.speed, **opts)
-        except JumpLabError:
-            # no feasible uniform push from this crouch (a joint limit clips the line):
-            # crouch above the standing pelvis instead, as deep as the energy needs
-            ground = model.standing_pelvis.copy()
-            height, lean, stored = wu.energy_depth(model, ground, needed)
-            pelvis = ground
-            pelvis[1] = min(height, 0.5 * (model.crouch_low + model.extended_height))
-            _, lean_a, _ = wu._pose_at(model, pelvis[None])
-            lean = float(lean_a[0])
-            thr = solve_thrust(model, path, pelvis, lean, method="energy",
-                               takeoff_speed=path.speed, **opts)
-    else:
-        try:
-            thr = solve_thrust(model, path, pelvis, lean, method="torque", **opts)
-        except JumpLabError:
-            # the chosen sample's ground position admits no push in this direction (a joint
-            # limit clips the line): push from above the standing pelvis, where the rig's
-            # greatest takeoff speed was measured
-            ground = model.standing_pelvis.copy()
-            pelvis, lean = torque_start(ground)
-            thr = solve_thrust(model, path, pelvis, lean, method="torque", **opts)
-        if thr.residual > 1e-4:
-            alt_pelvis, alt_lean = torque_start(model.standing_pelvis.copy())
-            try:
-                alt = solve_thrust(model, path, alt_pelvis, alt_lean, method="torque", **opts)
-                if alt.residual < thr.residual:
-                    thr, lean = alt, alt_lean
-            except JumpLabError:
-                pass
-    if thr.residual > 1e-3:
-        raise JumpLabError(
-            f"the {method} thrust did not converge for target {tgt.tolist()}: its takeoff "
-            f"velocity is off by {thr.residual:.3g} m/s after {thr.iterations} Newton steps "
-            "(limit 1e-3 m/s)"
-        )
+    thr = _thrust_stage(model, path, win, tgt, method, energy_budget, v_max, g, opts)
+    lean = thr.lean
     pelvis = thr.pelvis0
     q_w = thr.table.angles[0, :1]
     stored = float(_total_energy(rig, q_w[0]))
@@ -452,6 +385,175 @@ def plan_jump(
         stages=tuple(visited), yaw=yaw,
         options={"seed": int(seed), "n_samples": n, "fps": fps, **opts,
                  "energy_budget": energy_budget},
+    )
+
+
+#: Landing error, m, a thrust solution may leave: its takeoff-velocity residual times the air
+#: time (the landing error of a ballistic flight) must stay below it.
+LANDING_TOLERANCE = 5e-4
+#: Budget rounds of the energy method: deepen the crouch to store what the refined takeoff
+#: costs, then solve the thrust again.
+BUDGET_ROUNDS = 4
+#: Shortest push of the energy method, m: the crouch of a jump that needs almost no energy.
+ENERGY_MIN_PUSH = 0.01
+#: How far back (m, against the jump's horizontal direction) the fallback crouches move the
+#: pelvis when a joint limit clips the thrust line.
+SHIFTS = (0.04, 0.08)
+
+
+def _candidate_grounds(model, path, win) -> list[np.ndarray]:
+    """Pelvis positions (their ground coordinates matter) the thrust is tried from, in order:
+    the chosen windup sample, the other best samples by balance, the standing pelvis and the
+    standing pelvis moved back against the jump's direction."""
+    out = [np.asarray(win.pelvis, dtype=float).copy()]
+    best = [int(i) for i in win.best]
+    best.sort(key=lambda i: (float(win.balance_error[i]), i))
+    side = 0.0
+    zc = 0.0
+    if model.dim == 3:
+        zc = float(model.start_centroid[2])
+        side = float(np.sign(path.target[2] - zc))
+    for i in best[:3]:
+        p = np.asarray(win.samples[i], dtype=float).copy()
+        if model.dim == 3:
+            p[2] = zc + side * abs(p[2] - zc)
+        out.append(p)
+    stand = model.standing_pelvis.copy()
+    stand[1] = 0.5 * (model.crouch_low + model.extended_height)
+    out.append(stand)
+    hor = np.asarray(path.v0, dtype=float).copy()
+    hor[1] = 0.0
+    norm = float(np.linalg.norm(hor))
+    if norm > 1e-9:
+        for shift in SHIFTS:
+            out.append(stand - shift * hor / norm)
+    uniq: list[np.ndarray] = []
+    for p in out:
+        if not any(np.allclose(p[[0] + ([2] if model.dim == 3 else [])],
+                               u[[0] + ([2] if model.dim == 3 else [])], atol=1e-12)
+                   for u in uniq):
+            uniq.append(p)
+    return uniq
+
+
+def _energy_spent(model, thr, path, budget: str, g: float) -> float:
+    """Energy the solved push costs: ½ M (|v_takeoff|² - |v_initial|²), plus M g Δh of the
+    CoM during the push for the ``"full"`` budget."""
+    v = thr.takeoff_velocity
+    vi = path.v_initial
+    spent = 0.5 * model.mass * (float(v @ v) - float(vi @ vi))
+    if budget == "full":
+        spent += model.mass * g * float(thr.takeoff_com[1] - thr.table.com[0, 0, 1])
+    return spent
+
+
+def _energy_thrust(model, path, ground, needed, budget, g, opts):
+    """The energy method from one ground position: crouch to store ``needed``, solve the
+    thrust, and while the refined takeoff costs more than the crouch stores, crouch deeper and
+    solve again. Returns (ThrustResult or None, why it failed)."""
+    aim, speed = None, path.speed
+    need = float(needed)
+    for _ in range(BUDGET_ROUNDS):
+        height, lean, stored = wu.energy_depth(model, ground, need)
+        if stored < need * (1.0 - 1e-9):
+            return None, ("energy", stored, need)
+        pelvis = np.asarray(ground, dtype=float).copy()
+        pelvis[1] = height
+        d = np.asarray(path.v0 if aim is None else aim, dtype=float)
+        if np.linalg.norm(d) < 1e-6:                 # a step off: push straight up
+            d = np.zeros(model.dim)
+            d[1] = 1.0
+            aim = d
+        # a jump needing almost nothing still pushes a little
+        top = float(model.top_height(pelvis[None], (d / np.linalg.norm(d))[None],
+                                     ENERGY_MIN_PUSH)[0])
+        if pelvis[1] > top:
+            pelvis[1] = top
+            _, lean_a, _ = wu._pose_at(model, pelvis[None])
+            lean = float(lean_a[0])
+        try:
+            thr = solve_thrust(model, path, pelvis, lean, method="energy",
+                               takeoff_speed=speed, aim=aim, tol=_newton_tol(path), **opts)
+        except JumpLabError as exc:
+            return None, ("thrust", str(exc))
+        if not _accepted(thr, path):
+            return thr, ("residual", thr.residual)
+        have = float(_total_energy(model.rig, thr.table.angles[0, 0]))
+        spent = _energy_spent(model, thr, path, budget, g)
+        if have >= spent * (1.0 - 1e-9):
+            return thr, None
+        need = max(spent * (1.0 + 2e-3), need * 1.01)
+        aim, speed = thr.direction, thr.takeoff_speed
+    return None, ("energy", have, spent)
+
+
+def _torque_thrust(model, path, ground, opts):
+    """The torque method from one ground position: the crouch depth whose push gives the
+    planned speed, then the thrust solve. Returns (ThrustResult or None, why it failed)."""
+    start = np.asarray(ground, dtype=float).copy()
+    start[1], lean = wu.torque_crouch(model, path, start, path.v0,
+                                      float(np.linalg.norm(path.v0)), **opts)
+    try:
+        thr = solve_thrust(model, path, start, lean, method="torque",
+                           tol=_newton_tol(path), **opts)
+    except JumpLabError as exc:
+        return None, ("thrust", str(exc))
+    if not _accepted(thr, path):
+        return thr, ("residual", thr.residual)
+    return thr, None
+
+
+def _newton_tol(path) -> float:
+    """Residual (m/s) at which the thrust's Newton steps stop: a landing error of a fiftieth
+    of :data:`LANDING_TOLERANCE`."""
+    return LANDING_TOLERANCE / (50.0 * max(path.t_air, 0.05))
+
+
+def _accepted(thr, path) -> bool:
+    """The thrust's residual lands within :data:`LANDING_TOLERANCE` of the target."""
+    t_air = float(path.air_time_from(thr.takeoff_com))
+    return bool(thr.residual * t_air < LANDING_TOLERANCE)
+
+
+def _thrust_stage(model, path, win, tgt, method, budget, v_max, g, opts):
+    """Stage 3 over the candidate ground positions of :func:`_candidate_grounds`: the first
+    accepted thrust. Raises UnreachableTargetError when no crouch stores the energy the jump
+    needs (energy method), JumpLabError when no candidate lands within the tolerance."""
+    needed = 0.0
+    if method == "energy":
+        dv = path.v0 - path.v_initial
+        needed = 0.5 * model.mass * float(dv @ dv)
+        if budget == "full":
+            needed += model.mass * g * max(model.extended_height - win.pelvis[1], 0.0)
+    best, reasons = None, []
+    for ground in _candidate_grounds(model, path, win):
+        if method == "energy":
+            thr, why = _energy_thrust(model, path, ground, needed, budget, g, opts)
+        else:
+            thr, why = _torque_thrust(model, path, ground, opts)
+        if why is None:
+            return thr
+        reasons.append(why)
+        if thr is not None and (best is None or thr.residual < best.residual):
+            best = thr
+    if reasons and all(r[0] == "energy" for r in reasons):
+        stored, need = max((r[1], r[2]) for r in reasons)
+        raise UnreachableTargetError(
+            tgt, farthest_reachable(model.standing_com, tgt, v_max, g=g), v_max,
+            f"the deepest balanced crouch stores {stored:.1f} J of the {need:.1f} J "
+            "this jump needs",
+        )
+    if best is not None:
+        t_air = float(path.air_time_from(best.takeoff_com))
+        raise JumpLabError(
+            f"the {method} thrust did not converge for target {tgt.tolist()}: its takeoff "
+            f"velocity is off by {best.residual:.3g} m/s after {best.iterations} Newton steps, "
+            f"a landing error of {best.residual * t_air * 1e3:.3g} mm (limit "
+            f"{LANDING_TOLERANCE * 1e3:g} mm)"
+        )
+    raise JumpLabError(
+        f"the {method} thrust found no feasible push for target {tgt.tolist()} from any of "
+        f"{len(reasons)} crouches ({reasons[0][1] if reasons else 'no candidates'})"
     )
 
 

@@ -19,8 +19,10 @@ length). Along the line:
 Landing on the target: :func:`solve_thrust` adjusts the line's direction (elevation, and
 azimuth in 3D) and the crouch depth (torque) or the takeoff speed (energy) by Newton steps on
 the actual takeoff state, so that the ballistic flight from the *simulated* takeoff point
-reaches the touchdown point in the planned air time. All finite-difference perturbations of a
-step are evaluated in one batched path integration (one IK call).
+reaches the touchdown point in the planned air time (lengthened where the CoM would still be
+rising there, :meth:`PathEstimate.air_time_from`). The point and its finite-difference
+perturbations of a step are evaluated in one batched path integration (one IK call); the plan
+tries further crouches when a joint limit clips the line (:mod:`.plan`).
 
 >>> direction([0.0, np.pi / 2]).round(6).tolist()
 [[1.0, 0.0], [0.0, 1.0]]
@@ -142,9 +144,8 @@ def thrust_paths(model, pelvis0, lean, d, *, method: str = "torque", takeoff_spe
     pts = p0[:, None, :] + s_all[..., None] * d[:, None, :]         # (C, n+2, dim)
     m = n + 2
     q, rot, reached = model.plant(pts.reshape(-1, dim), np.repeat(lean, m))
-    rig = model.rig
     flat = pts.reshape(-1, dim)
-    seg = rig.segment_coms(q, flat, rot)                             # (C m, n_joints, dim)
+    kin, seg = model.kinematics(q, flat, rot)                        # seg (C m, n_joints, dim)
     com = np.einsum("bnd,n->bd", seg, model.masses / model.mass).reshape(c, m, dim)
     q = q.reshape(c, m, -1)
     reached = reached.reshape(c, m)[:, :n + 1].all(axis=1) & (s_to > 1e-6)
@@ -154,9 +155,13 @@ def thrust_paths(model, pelvis0, lean, d, *, method: str = "torque", takeoff_spe
     am = np.zeros((c, n, dim))
     if method == "torque":
         rot_b = rot.reshape((c, m) + rot.shape[1:])[:, :n].reshape((c * n,) + rot.shape[1:])
-        seg_b = seg.reshape((c, m) + seg.shape[1:])[:, :n].reshape((c * n,) + seg.shape[1:])
+        def first(a):
+            return a.reshape((c, m) + a.shape[1:])[:, :n].reshape((c * n,) + a.shape[1:])
+
+        seg_b = first(seg)
+        kin_b = type(kin)(*(first(a) for a in kin))
         am = model.muscle_acceleration(q[:, :n].reshape(c * n, -1), pts[:, :n].reshape(-1, dim),
-                                       rot_b, form=form, inertia=inertia,
+                                       rot_b, form=form, inertia=inertia, kin=kin_b,
                                        seg=seg_b).reshape(c, n, dim)
         acc = np.linalg.norm(am, axis=-1) + gpar[:, None]
         ds = np.diff(s, axis=1)
@@ -268,9 +273,11 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
     Unknowns: elevation (and azimuth in 3D) of the thrust line, and the windup pelvis height
     (torque method) or the takeoff speed along the line (energy method). Residual: takeoff
     CoM velocity minus the velocity that reaches the touchdown CoM from the *simulated*
-    takeoff point in the planned air time (``path.velocity_from``). Central differences, all
-    perturbations in one batched :func:`thrust_paths` call per step; the step is damped and
-    the depth kept inside the balance prism. At most ``max_iter`` steps.
+    takeoff point in the planned air time (``path.velocity_from``). Forward differences, the
+    point and all its perturbations in one batched :func:`thrust_paths` call per step; the
+    step is damped and the depth kept inside the balance prism, above a push of
+    :data:`~.model.MIN_PUSH`. Stops when the residual is below ``tol`` (m/s) or after
+    ``max_iter`` steps.
 
     Parameters
     ----------
@@ -302,7 +309,9 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
         raise JumpLabError(f"method must be 'torque' or 'energy', got {method!r}")
     x = np.array([e0, last] if dim == 2 else [e0, a0, last], dtype=float)
     fixed = {"pelvis0": p0}
-    hs = np.array([1e-4] * (dim - 1) + ([1e-4] if method == "torque" else [1e-4]))
+    hs = np.full(dim, 3e-5)
+    if dim == 3 and a0 < 0:
+        hs[1] = -hs[1]       # perturb the azimuth toward the jump's side: mirror-symmetric
     history: list[float] = []
     best = None
 
@@ -314,22 +323,28 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
         want = path.velocity_from(tb.takeoff_com)
         return tb, tb.takeoff_velocity - want
 
+    def top(xr):
+        # the torque method's shallowest crouch: a push of MIN_PUSH along the current line
+        if method != "torque":
+            return hi
+        _, dd, _ = _unpack(model, xr[None], dim, method, fixed)
+        return float(model.top_height(p0[None], dd)[0])
+
     it = 0
-    converged = False
     good = None                      # last feasible parameters
+    final = None                     # (table, residuals) of x when the loop stops on it
     for it in range(1, max_iter + 1):  # noqa: B007
-        rows = np.repeat(x[None], 1 + 2 * dim, axis=0)
-        for i in range(dim):
-            rows[1 + 2 * i, i] += hs[i]
-            rows[2 + 2 * i, i] -= hs[i]
+        # forward differences: the point and one perturbation per unknown in one batch
+        rows = np.repeat(x[None], 1 + dim, axis=0)
+        rows[1:] += np.diag(hs)
         tb, res = evaluate(rows)
         f = res[0]
         err = float(np.linalg.norm(f)) if tb.ok[0] else np.inf
         history.append(err)
         if tb.ok[0] and (best is None or err < best[0]):
-            best = (err, x.copy())
+            best = (err, x.copy(), tb, res)
         if err < tol:
-            converged = True
+            final = (tb, res)
             break
         if not tb.ok[0]:
             if good is not None:
@@ -340,17 +355,19 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
                 x[-1] = x[-1] * 1.2 + 0.1
             continue
         good = x.copy()
-        jac = np.empty((dim, dim))
+        jac = np.zeros((dim, dim))
+        back = [i for i in range(dim) if not tb.ok[1 + i]]
         for i in range(dim):
-            up, dn = tb.ok[1 + 2 * i], tb.ok[2 + 2 * i]
-            if up and dn:
-                jac[:, i] = (res[1 + 2 * i] - res[2 + 2 * i]) / (2 * hs[i])
-            elif up:
-                jac[:, i] = (res[1 + 2 * i] - f) / hs[i]
-            elif dn:
-                jac[:, i] = (f - res[2 + 2 * i]) / hs[i]
-            else:
-                jac[:, i] = 0.0
+            if tb.ok[1 + i]:
+                jac[:, i] = (res[1 + i] - f) / hs[i]
+        if back:                                           # a limit ahead: step back instead
+            rows_b = np.repeat(x[None], len(back), axis=0)
+            for k, i in enumerate(back):
+                rows_b[k, i] -= hs[i]
+            tb_b, res_b = evaluate(rows_b)
+            for k, i in enumerate(back):
+                if tb_b.ok[k]:
+                    jac[:, i] = (f - res_b[k]) / hs[i]
         try:
             dx = -np.linalg.solve(jac, f)
         except np.linalg.LinAlgError:
@@ -363,10 +380,12 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
         if big > 1:
             scale = 1.0 / big
         x = x + scale * dx
-        x[-1] = min(max(x[-1], lo), hi)
-    if not converged and best is not None:
-        x = best[1]
-    final_tb, final_res = evaluate(x[None])
+        x[-1] = min(max(x[-1], lo), top(x))
+    if final is None and best is not None:
+        x, final = best[1], (best[2], best[3])
+    if final is None:
+        final = evaluate(x[None])
+    final_tb, final_res = _row(final[0], 0), final[1][:1]
     pp, dd, vt = _unpack(model, x[None], dim, method, fixed)
     if not final_tb.ok[0]:
         raise JumpLabError(
@@ -379,7 +398,7 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
         method=method, pelvis0=pp[0], lean=float(lean), direction=dd[0],
         t_thrust=float(final_tb.time[0, -1]), takeoff_com=final_tb.takeoff_com[0],
         takeoff_velocity=final_tb.takeoff_velocity[0], wanted_velocity=want, residual=err,
-        iterations=it, converged=err < max(tol, 1e-6), table=_row(final_tb, 0),
+        iterations=it, converged=err < tol, table=final_tb,
         history=history, takeoff_speed=float(final_tb.speed[0, -1]),
     )
 

@@ -34,10 +34,10 @@ import numpy as np
 
 from .. import balance
 from .. import muscles as mus
-from ..control import PDController, kd_discrete
+from ..control import PDController
 
 __all__ = ["WindupResult", "sample_prism", "choose_windup", "balancing_lean", "windup_frames",
-           "energy_depth", "torque_depth", "KEEP"]
+           "energy_depth", "torque_depth", "torque_crouch", "KEEP"]
 
 #: How many of the best-scored samples the balance rule chooses among (the seed's "few").
 KEEP = 8
@@ -167,10 +167,12 @@ def balancing_lean(model, angles, pelvis, lo: float = -0.3, hi: float = 1.0) -> 
     return np.clip(lean, lo, hi)
 
 
-def _score(model, method, path, angles, pelvis, rot, feasible, budget, form, inertia):
+def _score(model, method, path, angles, pelvis, rot, feasible, budget, form, inertia,
+           kin=None, seg=None):
     rig = model.rig
     n = pelvis.shape[0]
-    acc = model.muscle_acceleration(angles, pelvis, rot, form=form, inertia=inertia)
+    acc = model.muscle_acceleration(angles, pelvis, rot, form=form, inertia=inertia, kin=kin,
+                                    seg=seg)
     energy = mus.total_energy(rig, angles)
     g = path.gravity
     if method == "torque":
@@ -207,12 +209,13 @@ def choose_windup(model, path, *, method: str, n_samples: int, seed: int = 0,
     dim = model.dim
     pts = sample_prism(model, n_samples, seed)
     q, rot, ok = model.plant(pts)
-    com = rig.com(q, pts, rot)
+    kin, seg = model.kinematics(q, pts, rot)
+    com = np.einsum("bnd,n->bd", seg, model.masses / model.mass)
     rest_pts = rig.contact_points()
     contacts = np.broadcast_to(rest_pts, (pts.shape[0],) + rest_pts.shape)
     bal = balance.balance_error(com, contacts)
     scores, acc_err, e_err, acc, energy, required = _score(
-        model, method, path, q, pts, rot, ok, budget, form, inertia)
+        model, method, path, q, pts, rot, ok, budget, form, inertia, kin=kin, seg=seg)
     order = np.argsort(scores, kind="stable")
     k = max(1, min(int(keep), int(np.isfinite(scores).sum())))
     best = order[:k]
@@ -244,47 +247,68 @@ def _pose_at(model, pelvis_rows):
     return q, lean, ok & ok2
 
 
-def energy_depth(model, pelvis, needed: float, n: int = 16) -> tuple[float, float, float]:
+def energy_depth(model, pelvis, needed: float, n: int = 12) -> tuple[float, float, float]:
     """Pelvis height (keeping its ground position) whose balanced pose stores ``needed`` J.
 
-    Two batched rounds: ``n`` heights over the prism, then ``n`` around the crossing, with
-    linear interpolation. Returns (height, lean, stored energy); the deepest feasible height
-    if even it stores too little.
+    Two batched rounds of ``n`` heights: over the prism, then between the highest height
+    storing enough and the next one up; the result is the highest height of the second round
+    that stores enough (a few millimetres at most deeper than the exact crossing, and its
+    stored energy is the exact one of that pose). Returns (height, lean, stored energy); the
+    feasible pose storing the most if none stores enough.
     """
     lo, hi = model.crouch_low, model.extended_height - 1e-3
-    height = lo
+    base = np.asarray(pelvis, dtype=float)
+    best = (lo, 0.0, 0.0)
     for _ in range(2):
         ys = np.linspace(lo, hi, n)
-        rows = np.repeat(np.asarray(pelvis, float)[None], n, axis=0)
+        rows = np.repeat(base[None], n, axis=0)
         rows[:, 1] = ys
         q, lean, ok = _pose_at(model, rows)
         e = np.where(ok, mus.total_energy(model.rig, q), -np.inf)
         enough = ok & (e >= needed)
         if not enough.any():
-            i = int(np.argmax(np.where(ok, -ys, -np.inf)))
-            height = ys[i] if ok.any() else lo
+            if ok.any() and best[2] <= 0.0:
+                i = int(np.argmax(e))
+                best = (float(ys[i]), float(lean[i]), float(e[i]))
             break
         j = int(np.flatnonzero(enough)[-1])              # highest pose storing enough
-        if j + 1 < n and ok[j + 1] and e[j] > e[j + 1]:
-            w = (e[j] - needed) / (e[j] - e[j + 1])
-            height = ys[j] + w * (ys[j + 1] - ys[j])
-            lo, hi = ys[j], ys[j + 1]
-        else:
-            height = ys[j]
-            lo, hi = ys[max(j - 1, 0)], ys[j]
-    rows = np.asarray(pelvis, float)[None].copy()
-    rows[0, 1] = height
-    q, lean, ok = _pose_at(model, rows)
-    stored = float(mus.total_energy(model.rig, q)[0])
-    if stored < needed and ok[0]:
-        # interpolation lands a hair short: step down until it stores enough
-        for _ in range(8):
-            rows[0, 1] -= 2e-4
-            q, lean, ok = _pose_at(model, rows)
-            stored = float(mus.total_energy(model.rig, q)[0])
-            if stored >= needed or not ok[0]:
-                break
-    return float(rows[0, 1]), float(lean[0]), stored
+        best = (float(ys[j]), float(lean[j]), float(e[j]))
+        if j + 1 >= n:
+            break
+        lo, hi = ys[j], ys[j + 1]
+    return best
+
+
+def torque_crouch(model, path, pelvis, aim, speed: float, *, n: int = 10,
+                  form: str = "true", inertia: str = "supported") -> tuple[float, float]:
+    """Pelvis height and balancing lean whose torque-driven push along ``aim`` gives CoM speed
+    ``speed``: ``n`` heights from the deepest crouch to the shallowest push
+    (:meth:`~.model.RigModel.top_height`), each balanced, in one batched IK call, then one
+    batched thrust integration; linear interpolation between the two heights that bracket the
+    speed. Returns (height, lean)."""
+    from .thrust import thrust_paths
+
+    d1 = (np.asarray(aim, dtype=float) / np.linalg.norm(aim))[None]
+    base = np.asarray(pelvis, dtype=float)
+    lo = model.crouch_low
+    hi = float(model.top_height(base[None], d1)[0])
+    ys = np.linspace(lo, max(hi, lo), n)
+    rows = np.repeat(base[None], n, axis=0)
+    rows[:, 1] = ys
+    _, lean, _ = _pose_at(model, rows)
+    tb = thrust_paths(model, rows, lean, np.repeat(d1, n, axis=0), method="torque",
+                      v_initial=path.v_initial, form=form, inertia=inertia)
+    v = np.where(tb.ok, np.linalg.norm(tb.takeoff_velocity, axis=-1), 0.0)
+    fast = v >= speed                     # speeds fall with height
+    if not fast.any():
+        i = int(np.argmax(v))
+        return float(ys[i]), float(lean[i])
+    j = int(np.flatnonzero(fast)[-1])
+    if j + 1 < n and tb.ok[j + 1] and v[j] > v[j + 1]:
+        w = (v[j] - speed) / (v[j] - v[j + 1])
+        return (float(ys[j] + w * (ys[j + 1] - ys[j])),
+                float(lean[j] + w * (lean[j + 1] - lean[j])))
+    return float(ys[j]), float(lean[j])
 
 
 def torque_depth(model, path, pelvis, lean_fn, aim, speed: float, *, n: int = 10,
@@ -293,11 +317,12 @@ def torque_depth(model, path, pelvis, lean_fn, aim, speed: float, *, n: int = 10
     (one batched thrust integration over ``n`` heights; linear interpolation)."""
     from .thrust import thrust_paths
 
-    lo, hi = model.crouch_low, model.extended_height - 0.02
-    ys = np.linspace(lo, hi, n)
+    d = np.repeat((aim / np.linalg.norm(aim))[None], n, axis=0)
+    lo = model.crouch_low
+    hi = float(model.top_height(np.asarray(pelvis, float)[None], d[:1])[0])
+    ys = np.linspace(lo, max(hi, lo), n)
     rows = np.repeat(np.asarray(pelvis, float)[None], n, axis=0)
     rows[:, 1] = ys
-    d = np.repeat((aim / np.linalg.norm(aim))[None], n, axis=0)
     tb = thrust_paths(model, rows, np.full(n, lean_fn), d, method="torque",
                       v_initial=path.v_initial, form=form, inertia=inertia)
     v = np.where(tb.ok, np.linalg.norm(tb.takeoff_velocity, axis=-1), 0.0)
@@ -340,17 +365,9 @@ def windup_frames(model, pelvis_end, lean_end: float, t_windup: float, times,
     omega = 10.0 / t_windup if omega is None else float(omega)
     sub = 4
     dt = (times[1] - times[0]) / sub if k > 1 else t_windup / 16
-    pd = PDController(kp=omega**2, kd=kd_discrete(2.0 * omega, dt))
     n_steps = int(np.ceil(times[-1] / dt)) + 1
-    x = start.copy()
-    v = np.zeros_like(x)
-    track = np.empty((n_steps + 1, model.dim))
-    track[0] = x
-    for i in range(n_steps):
-        u = pd(end - x)
-        v = v + u * dt
-        x = x + v * dt
-        track[i + 1] = x
+    resp = model.pd_response(omega, dt, n_steps)
+    track = end + resp[:, :1] * (start - end)
     idx = np.clip(np.rint(times / dt).astype(int), 0, n_steps)
     pelvis = track[idx]
     q0, _, _ = model.plant(pelvis)

@@ -74,8 +74,8 @@ def test_sensitivity_panel_sliders(rig):
 
 
 def test_budget_panel_sliders_and_budgets(rig):
-    p = BudgetPanel(rig, x=0.8, n_samples=N, render=False)
-    move_every_slider(p, {"x": 1.0, "budget": "full"})
+    p = BudgetPanel(rig, x=0.3, n_samples=N, render=False)
+    move_every_slider(p, {"x": 0.5, "budget": "full"})
     p.set(budget="kinetic")
     seed = dict(p.result)
     p.set(budget="full")

@@ -50,8 +50,8 @@ def test_moving_a_slider_replans_and_changes_the_plot(panel):
 
 
 def test_air_time_and_method_controls(panel):
-    panel.set(t_air=0.7)
-    assert panel.result["t_air"] == pytest.approx(0.7, abs=0.02)
+    panel.set(t_air=0.55)
+    assert panel.result["t_air"] == pytest.approx(0.55, abs=0.02)
     n = panel.updates
     panel.sliders["method"].value = "torque"
     assert panel.updates == n + 1

@@ -50,9 +50,10 @@ _CACHE: dict[int, tuple[object, RigModel]] = {}
 #:
 #: The seed found k empirically for each of its simulations. One set of physical springs
 #: cannot serve both here: the seed's torque chain (module docstring) sums tangential pushes
-#: that point different ways at the hip, knee and ankle, so most of them cancel and only about
-#: 6 % of the work the springs do ends up as kinetic and potential energy of the body (the
-#: rest is the chain's inconsistency, not a physical loss; notebook 08 measures it). The rig
+#: that point different ways at the hip, knee and ankle, so most of them cancel and only a
+#: small share of the work the springs do ends up as kinetic and potential energy of the body
+#: (13 % for a 1.2 m jump of the default rig; the rest is the chain's inconsistency, not a
+#: physical loss; ``Jump.budget`` shows it and notebook 08 measures it). The rig
 #: carries springs calibrated on the energy budget, :data:`jumplab.rigs.DEFAULT_STIFFNESS`; the
 #: torque method runs them this many times stiffer, the factor that
 #: ``calibrate_stiffness(rig, method="torque")`` finds for the default rig, so that both

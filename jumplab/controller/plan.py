@@ -297,7 +297,8 @@ def plan_jump(
     lean = thr.lean
     pelvis = thr.pelvis0
     q_w = thr.table.angles[0, :1]
-    stored = float(_total_energy(rig, q_w[0]))
+    # energies and muscle forces of the springs the method ran (method_rig)
+    stored = float(_total_energy(model.rig, q_w[0]))
     win = win.replace(pelvis=pelvis, lean=float(lean), angles=q_w[0],
                       root_rotation=model.rotation(np.array([lean]))[0], elastic_energy=stored)
 
@@ -354,7 +355,7 @@ def plan_jump(
         stages[l_sel] = Stage.LANDING
     if yaw != 0.0:
         root, rot = _apply_yaw(root, rot, yaw, times, tw)
-    motion = Motion.from_angles(rig, times, tuple(stages), ang, root, rot, fps=fps)
+    motion = Motion.from_angles(model.rig, times, tuple(stages), ang, root, rot, fps=fps)
     if a_sel.any():
         vel = motion.com_velocity.copy()
         acc = motion.com_acceleration.copy()
@@ -374,7 +375,7 @@ def plan_jump(
     budget = EnergyBudget.from_takeoff(elastic=stored, mass=model.mass,
                                        velocity=thr.takeoff_velocity, rise=rise, g=g,
                                        v_initial=path.v_initial if vi is not None else None,
-                                       remaining=float(_total_energy(rig, q_to)))
+                                       remaining=float(_total_energy(model.rig, q_to)))
     return Jump(
         target=tgt, landing=landing, landing_error=float(np.linalg.norm(landing - tgt)),
         takeoff_velocity=world(thr.takeoff_velocity), planned_velocity=world(path.v0),

@@ -7,6 +7,7 @@ import pytest
 
 import jumplab as jl
 from jumplab.controller.calibrate import calibrate_stiffness, speed_range
+from jumplab.controller.model import rig_model
 from jumplab.controller.path import estimate_path
 from jumplab.controller.reach import farthest_reachable, max_takeoff_speed, required_speed
 from jumplab.errors import JumpLabError, UnreachableTargetError
@@ -281,3 +282,16 @@ def test_calibration_is_reproducible():
     b = calibrate_stiffness(soft)
     assert a.scale == b.scale
     assert a.scale == pytest.approx(2.0, rel=2e-3)
+
+
+@pytest.mark.parametrize("t_windup", [0.3, 0.045, 0.03, 0.017, 0.005])
+def test_short_windups_crouch_without_overshoot(rig2, t_windup):
+    """The crouch's discrete PD loop stays stable however short the windup: the pelvis never
+    rises above standing while it crouches, and it reaches the windup pose."""
+    j = jl.plan_jump(rig2, (1.0, 0.0), method="energy", n_samples=N, t_windup=t_windup)
+    frames = j.motion.stage_frames(jl.Stage.WINDUP)
+    y = j.motion.root_position[frames, 1]
+    standing = rig_model(rig2).standing_pelvis[1]
+    assert np.all(y <= standing + 1e-9)
+    assert np.all(np.isfinite(j.motion.positions))
+    assert j.landing_error < 1e-3

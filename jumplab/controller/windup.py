@@ -365,6 +365,9 @@ def windup_frames(model, pelvis_end, lean_end: float, t_windup: float, times,
     omega = 10.0 / t_windup if omega is None else float(omega)
     sub = 4
     dt = (times[1] - times[0]) / sub if k > 1 else t_windup / 16
+    # the discrete PD loop is stable only for a small omega * dt: a short windup needs more
+    # sub-steps per frame (0.1 keeps the discrete response within a few % of the continuous)
+    dt = min(dt, 0.1 / omega)
     n_steps = int(np.ceil(times[-1] / dt)) + 1
     resp = model.pd_response(omega, dt, n_steps)
     track = end + resp[:, :1] * (start - end)

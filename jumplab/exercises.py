@@ -619,6 +619,31 @@ _add(Exercise(
                "That is energy / torque; the exercise asks for torque / energy."),),
 ))
 
+def _share(torque) -> float:
+    """(kinetic + potential) / elastic energy released, of a jump's budget."""
+    b = torque.budget
+    return float((b.kinetic + b.potential) / (b.elastic - b.remaining))
+
+
+_add(Exercise(
+    key="08.3", title="Where the torque chain's work goes",
+    prompt="For the torque jump `torque` planned above, what share of the elastic energy its "
+           "springs released during the push (stored at the windup minus what is left at "
+           "takeoff) became kinetic plus potential energy of the body? Use `torque.budget`; "
+           "answer a fraction (0.25 for a quarter).",
+    kind="number", unit="-", rtol=0.01, needs=("torque",),
+    expected=_share,
+    hint="(budget.kinetic + budget.potential) / (budget.elastic - budget.remaining).",
+    mistakes=((lambda torque: float((torque.budget.kinetic + torque.budget.potential)
+                                    / torque.budget.elastic),
+               "That divides by everything stored; only the energy released counts: subtract "
+               "budget.remaining, what is still stored at takeoff."),
+              (lambda torque: float(torque.budget.kinetic
+                                    / (torque.budget.elastic - torque.budget.remaining)),
+               "The CoM also rises during the push: add budget.potential to the kinetic "
+               "energy.")),
+))
+
 # -- 09 limitations --------------------------------------------------------------------------
 _add(Exercise(
     key="09.1", title="What the error tells you",

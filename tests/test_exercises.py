@@ -27,6 +27,8 @@ JUMP_T = _jump([1.03, 0.0], [1.0, 0.0],
                + [Stage.LANDING] * 8)
 JUMP_E = _jump([0.99, 0.0], [1.0, 0.0])
 ERR = SimpleNamespace(max_speed=3.6)
+JUMP_B = SimpleNamespace(budget=SimpleNamespace(elastic=2800.0, kinetic=240.0, potential=80.0,
+                                                remaining=300.0))
 
 DELTA = 2 * 0.12 - 2 * 0.12 * np.cos(np.pi / 4)   # compression of the 02/03 muscle
 V07 = np.array([2.4, 2.4525])
@@ -75,6 +77,7 @@ CASES = {
     "07.3": ({}, E07 / 0.0049, 2 * E07 / 0.0049),
     "08.1": ({"torque": JUMP_T, "energy": JUMP_E}, "energy", "torque"),
     "08.2": ({"torque": JUMP_T, "energy": JUMP_E}, 3.0, 1 / 3),
+    "08.3": ({"torque": JUMP_B}, (240.0 + 80.0) / (2800.0 - 300.0), (240.0 + 80.0) / 2800.0),
     "09.1": ({"err": ERR}, 3.6**2 / G, 3.6**2 / (2 * G)),
     "09.2": ({}, 0.175, 5.7),
     "10.1": ({}, "trails", "ghosts"),
@@ -132,6 +135,8 @@ def test_known_mistakes_get_their_own_hint():
     assert "vertical reach" in check("04.3", 12.25 / (2 * G)).message
     assert "sign of g" in check("04.1", [2.4, -2.4525]).message
     assert "seed's budget" in check("07.2", 35 * (V07 @ V07)).message
+    assert "budget.remaining" in check("08.3", 320.0 / 2800.0, torque=JUMP_B).message
+    assert "potential" in check("08.3", 240.0 / 2500.0, torque=JUMP_B).message
 
 
 def test_unit_mistakes_are_recognised():

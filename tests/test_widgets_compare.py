@@ -82,6 +82,22 @@ def test_budget_panel_sliders_and_budgets(rig):
     assert p.result["elastic"] >= seed["elastic"]
     assert p.result["covers_full"]
     assert seed["required_full"] == pytest.approx(seed["kinetic"] + seed["potential"])
+    assert 0.0 < p.result["remaining"] < p.result["elastic"]
+
+
+def test_budget_panel_out_of_reach_gives_nan_not_the_last_numbers(rig):
+    def planner(rig, target, method, energy_budget="kinetic", **kw):
+        if energy_budget == "full":
+            raise jl.UnreachableTargetError(target, (0.5, 0.0), 2.4)
+        return jl.plan_jump(rig, target, method=method, energy_budget=energy_budget, **kw)
+
+    p = BudgetPanel(rig, planner=planner, x=0.8, n_samples=N, render=False)
+    assert np.isfinite(p.result["elastic"]) and p.result["message"] == ""
+    p.set(budget="full")
+    assert np.isnan(p.result["elastic"]) and not p.result["covers_full"]
+    assert "out of reach" in p.result["message"]
+    p.set(budget="kinetic")
+    assert np.isfinite(p.result["elastic"])
 
 
 def test_windup_depth_of_a_real_jump(jump):

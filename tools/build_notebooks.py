@@ -1538,7 +1538,28 @@ def _nb06() -> Book:
               round(jump.t_thrust, 3), "s")
         print("4. in-air: ballistic for", round(jump.t_air, 3), "s")
         print("5. landing: error", f"{jump.landing_error * 1000:.2f} mm, balanced:", jump.balanced)
+        b = jump.budget
+        print(f"budget: the push released {b.elastic - b.remaining:.0f} J of spring energy for "
+              f"{b.required_full:.0f} J of kinetic + potential energy")
         assert jump.stages[0] == jl.Stage.PATH_ESTIMATION and jump.stages[-1] == jl.Stage.LANDING
+        assert jump.landing_error < 1e-3 and b.required_full < 0.5 * (b.elastic - b.remaining)
+        """),
+        md("""
+        Two things in that summary come from the torque method's springs. The torque method
+        runs the rig's springs `jumplab.controller.model.TORQUE_METHOD_GAIN` times stiffer
+        (printed below), so the "elastic energy" is thousands of joules, and the push turns
+        only a small share of it into motion. That is not a physical loss: the seed's torque
+        chain (each muscle's torque pushes the mass it supports tangentially, and the pushes
+        are summed) lets the hip, knee and ankle pushes cancel. Notebook 08 measures the share
+        and puts it next to the energy method, whose budget closes on the rig's own springs.
+        """),
+        code("""
+        from jumplab.controller.model import TORQUE_METHOD_GAIN, method_rig
+        k_rig = {m.name: m.k for m in rig.muscles}
+        k_run = {m.name: m.k for m in method_rig(rig, "torque").muscles}
+        print(f"TORQUE_METHOD_GAIN = {TORQUE_METHOD_GAIN}: knee k {k_rig['knee_l'] / 1000:.1f} kN/m "
+              f"on the rig, {k_run['knee_l'] / 1000:.0f} kN/m in the torque method")
+        assert np.isclose(k_run["knee_l"] / k_rig["knee_l"], TORQUE_METHOD_GAIN)
         """),
         code("""
         from jumplab.stages import STAGE_COLOURS
@@ -1602,11 +1623,12 @@ def _nb06() -> Book:
         fig, ax = plt.subplots(1, 2, figsize=(10, 3))
         ax[0].loglog(counts, acc_err, "o", color="C0", alpha=0.5)
         ax[0].loglog(counts, acc_err.mean(1), "-", color="C0")
-        ax[0].set_xlabel("windup samples"); ax[0].set_ylabel("chosen sample's acceleration error")
+        ax[0].set_xlabel("windup samples"); ax[0].set_ylabel("chosen sample's acceleration error (m/s²)")
         ax[1].semilogx(counts, 1000 * land_err, "o", color="C1", alpha=0.5)
         ax[1].set_xlabel("windup samples"); ax[1].set_ylabel("landing error (mm)")
         plt.show()
-        print("spread of the chosen sample's error over seeds:", np.round(acc_err.std(1), 4))
+        print("spread of the chosen sample's error over seeds (m/s²):", np.round(acc_err.std(1), 4))
+        print("largest landing error:", f"{1000 * land_err.max():.4f} mm")
         assert acc_err.mean(1)[-1] <= acc_err.mean(1)[0] + 1e-9   # more samples, better pick
         assert land_err.max() < 0.05                              # the thrust refines the rest
         """),
@@ -1651,7 +1673,7 @@ def _nb06() -> Book:
         ax.legend(fontsize=7)
         plt.show()
         print("naive errors (cm):", np.round(100 * naive, 1))
-        assert np.all(naive > 0.01) or np.all(naive < -0.01)       # one-sided
+        assert np.all(naive > 0.01)                                 # one-sided: long
         assert np.abs(fixed).max() < 0.01
         """),
         md("""
@@ -1700,13 +1722,17 @@ def _nb07() -> Book:
         Energies sum without the vector bookkeeping torques need. The muscles store
         $\\sum \\tfrac12 k \\Delta^2$ in the crouch; the takeoff needs $\\tfrac12 M |v_0|^2$. The
         seed compares these two; but the legs also lift the CoM while they extend, so a fuller
-        budget adds $M g \\Delta h$:
+        budget adds $M g \\Delta h$. The numbers below are one knee muscle of the default rig
+        (k from `jumplab.rigs.DEFAULT_STIFFNESS`) compressed 7 cm, and a 70 kg body leaving
+        at 3 m/s after its CoM rose 0.2 m in the push:
         """),
         code("""
-        display(derivation(eq.elastic_energy, steps=False, k=80000.0, displacement=0.07))
-        display(derivation(eq.kinetic_energy, m=70.0, v=[2.4, 2.4525]))
-        display(derivation(eq.potential_energy, steps=False, m=70.0, h=0.25))
-        display(derivation(eq.required_elastic_energy, M=70.0, v0=[2.4, 2.4525], dh=0.25))
+        from jumplab.rigs import DEFAULT_STIFFNESS
+        display(derivation(eq.elastic_energy, steps=False, k=DEFAULT_STIFFNESS["knee"],
+                           displacement=0.07))
+        display(derivation(eq.kinetic_energy, m=70.0, v=3.0))
+        display(derivation(eq.potential_energy, steps=False, m=70.0, h=0.2))
+        display(derivation(eq.required_elastic_energy, M=70.0, v0=3.0, dh=0.2))
         """),
         Ex("07.1", "answer_07_1 = float(eq.kinetic_energy(70.0, [2.4, 2.4525]))"),
         Ex("07.2", "answer_07_2 = float(eq.required_elastic_energy(70.0, [2.4, 2.4525], 0.25))"),
@@ -1715,7 +1741,8 @@ def _nb07() -> Book:
 
         The energy method samples crouches for one that stores at least the needed energy,
         then extends the legs in the desired direction, accelerating the pelvis to the target
-        velocity at full extension within the windup time.
+        velocity at full extension. It runs the rig's own springs, the ones
+        `jumplab.rigs.DEFAULT_STIFFNESS` calibrates on this very budget (section 4).
         """),
         code("""
         rig = jl.humanoid_2d()
@@ -1732,56 +1759,110 @@ def _nb07() -> Book:
         ok = np.isfinite(w.scores)
         sc = ax.scatter(w.samples[ok, 0], w.samples[ok, 1], c=w.stored_energy[ok], s=10)
         fig.colorbar(sc, label="stored elastic energy (J)")
-        ax.plot(*w.samples[w.chosen, :2], "r*", ms=15, label="chosen")
+        ax.plot(*w.samples[w.chosen, :2], "r*", ms=15, label="chosen sample")
+        ax.plot(*w.pelvis[:2], "kv", ms=9, label="windup pose after the depth search")
         ax.set_xlabel("pelvis x (m)"); ax.set_ylabel("pelvis y (m)"); ax.legend(fontsize=7)
         ax.set_title(f"windup by energy: needs {w.required:.0f} J")
         plt.show()
-        assert w.stored_energy[w.chosen] >= w.required * (1 - 1e-6)
+        print(f"chosen sample stores {w.stored_energy[w.chosen]:.0f} J; the windup pose "
+              f"{w.elastic_energy:.0f} J of the {w.required:.0f} J needed")
+        assert w.elastic_energy >= w.required * (1 - 1e-6)
+        """),
+        md("""
+        The sample cloud chooses *where* to stand (the best few scores, then the best
+        balance); the chosen sample need not store enough by itself. The controller then
+        keeps that ground position (or, when a joint limit would clip the push from there,
+        one of a few fallbacks a little further back) and searches the pelvis height whose
+        balanced pose stores what the jump needs (`jumplab.controller.windup.energy_depth`),
+        a little more when the solved takeoff turns out to cost more than planned. Notebook
+        05 draws the cloud in detail.
         """),
         md("""
         ## 3. The seed's budget against the fuller one
 
         With `energy_budget="kinetic"` (the seed) the crouch only has to store the kinetic
-        energy; with `"full"` it must also pay for the CoM's rise during the push. Move the
-        target and switch the budget: the bars are what the jump stores and spends, the
-        lines what each budget asks for.
+        energy; with `"full"` it must also pay for the CoM's rise during the push. The
+        springs are calibrated on the seed's budget, so asking them to pay for the rise too
+        costs reach:
+        """),
+        code("""
+        from jumplab.controller import max_takeoff_speed
+        from jumplab.controller.model import rig_model
+        v_seed = max_takeoff_speed(rig_model(rig), "energy", budget="kinetic")
+        v_full = max_takeoff_speed(rig_model(rig), "energy", budget="full")
+        for name, v in (("seed's budget", v_seed), ("fuller budget", v_full)):
+            print(f"{name}: greatest takeoff speed {v:.2f} m/s, "
+                  f"flat reach {float(eq.max_flat_distance(v)):.2f} m")
+        assert v_full < v_seed
+        """),
+        md("""
+        Move the target and switch the budget: the bars are what the jump stores, what the
+        takeoff has as kinetic and potential energy, and what is still in the springs at
+        takeoff (the legs leave the ground at 98 % extension); the lines are what each budget
+        asks for. A target beyond the fuller budget's reach says so in the panel's message.
         """),
         code("""
         from jumplab.widgets.compare import budget_panel
-        budget = budget_panel(rig, x=1.0, budget="kinetic", n_samples=n_samples)
+        budget = budget_panel(rig, x=0.5, budget="kinetic", n_samples=n_samples)
         budget
         """),
         code("""
-        budget.set(x=1.0, budget="kinetic")
+        budget.set(x=0.5, budget="kinetic")
         seed_run = dict(budget.result)
         budget.set(budget="full")
         full_run = dict(budget.result)
-        print(f"seed's budget: stores {seed_run['elastic']:.0f} J, crouch {seed_run['depth']:.3f} m")
-        print(f"fuller budget: stores {full_run['elastic']:.0f} J, crouch {full_run['depth']:.3f} m")
-        print(f"the seed's check leaves out M g dh = {seed_run['potential']:.0f} J")
-        assert full_run["elastic"] > seed_run["elastic"] and full_run["covers_full"]
-        assert full_run["depth"] >= seed_run["depth"]
-        budget.set(budget="kinetic")
+        for name, r in (("seed's budget", seed_run), ("fuller budget", full_run)):
+            out = r["kinetic"] + r["potential"] + r["remaining"]
+            print(f"{name}: stores {r['elastic']:.0f} J (crouch {100 * r['depth']:.1f} cm); at takeoff "
+                  f"kinetic {r['kinetic']:.0f} + potential {r['potential']:.0f} + left in the "
+                  f"springs {r['remaining']:.0f} = {out:.0f} J ({out / r['elastic']:.2f} of the store)")
+        seed_out = seed_run["kinetic"] + seed_run["potential"] + seed_run["remaining"]
+        full_out = full_run["kinetic"] + full_run["potential"] + full_run["remaining"]
+        assert full_run["covers_full"] and not seed_run["covers_full"]
+        assert full_run["elastic"] > seed_run["elastic"] and full_run["depth"] > seed_run["depth"]
+        assert abs(full_out - full_run["elastic"]) < 0.2 * full_run["elastic"]   # closes
+        assert seed_out - seed_run["elastic"] > 0.5 * seed_run["potential"]       # does not
+        budget.set(x=1.0, budget="full")
+        print(budget.result["message"])
+        assert np.isnan(budget.result["elastic"])
+        budget.set(x=0.5, budget="kinetic")
         """),
         md("""
-        The seed's check passes crouches that are too shallow by exactly $M g \\Delta h$: a
-        real spring-legged body that stored only the kinetic energy would leave the ground
-        too slowly. The controller still lands on target because the thrust is solved for
-        the takeoff velocity; the fuller budget is what makes the crouch *physically* able
-        to provide it.
+        Under the fuller budget the books close: what the springs stored comes out as kinetic
+        energy, potential energy and what is left in them at takeoff, to within the slack of
+        the crouch search (the check is stored ≥ kinetic + potential, so the store runs a
+        little over). Under the seed's budget the takeoff spends more than was ever stored,
+        by about the potential energy: the seed's check lets the CoM rise for free. A real
+        spring-legged body that stored only the kinetic energy would leave the ground too
+        slowly. The controller still lands on target because the thrust is solved for the
+        takeoff velocity; the fuller budget is what makes the crouch *physically* able to
+        provide it, and on these springs it can do so only for the shorter jumps printed
+        above.
 
         ## 4. Calibrating the stiffness, and the character against people
 
         `jl.calibrate_stiffness` scales every muscle's k until the greatest takeoff speed sits
-        in the seed's range (3.13-3.84 m/s, notebook 02).
+        in the seed's range (3.13-3.84 m/s, notebook 02). The default rig's springs *are*
+        this calibration for the energy method, so its scale is 1. The same call for the
+        torque method finds how much stiffer the seed's torque chain needs the same springs
+        to reach the same speed (notebook 08 explains why).
         """),
         code("""
+        from jumplab.controller.model import TORQUE_METHOD_GAIN
         cal = jl.calibrate_stiffness(rig, method="energy")
-        print(f"scale {cal.scale:.3f}: k = " +
+        print(f"energy method: scale {cal.scale:.3f}: k = " +
               ", ".join(f"{k} {v / 1000:.1f} kN/m" for k, v in cal.stiffness.items()))
         print(f"greatest speed {cal.max_speed:.2f} m/s: long jump {cal.long_jump:.2f} m, "
               f"vertical {cal.vertical_jump:.2f} m")
-        assert 3.12 <= cal.max_speed <= 3.85
+        cal_t = jl.calibrate_stiffness(rig, method="torque")
+        print(f"torque method: scale {cal_t.scale:.2f} (TORQUE_METHOD_GAIN = {TORQUE_METHOD_GAIN})")
+        assert 3.12 <= cal.max_speed <= 3.85 and abs(cal.scale - 1) < 1e-3
+        assert abs(cal_t.scale / TORQUE_METHOD_GAIN - 1) < 1e-3
+        """),
+        md("""
+        Against people: a standing long jump is about 2-2.5 m for young adults and a standing
+        vertical jump lifts the CoM 0.25-0.55 m. The seed's character, calibrated to its own
+        ranges, jumps like a modest person vertically and short of one in length.
         """),
         md("""
         Leg stiffness, as measured in people (7-16 kN/m in hopping and running, Farley &
@@ -1825,8 +1906,9 @@ def _nb07() -> Book:
     ]
     b.summary = [
         "The energy method compares stored elastic energy Σ ½kΔ² with the takeoff's needs.",
-        "The seed's budget counts only ½Mv²; the fuller one adds MgΔh for the CoM's rise "
-        "in the push, and needs a deeper crouch.",
+        "The seed's budget counts only ½Mv² and lets the CoM rise for free; the fuller one "
+        "adds MgΔh, needs a deeper crouch and closes (stored ≈ kinetic + potential + left at "
+        "takeoff), but on springs calibrated on the seed's budget it reaches less far.",
         "Calibration scales k to the seed's speed range; the character's leg stiffens as it "
         "bends, unlike a person's near-linear leg.",
     ]
@@ -1875,15 +1957,9 @@ def _nb08() -> Book:
         assert all(j.landing_error < 0.05 for j, _ in results.values())
         """),
         md("""
-        The energy method looks for a crouch that stores what the takeoff needs; the torque
-        method looks for one whose torques give the needed acceleration and never looks at the
-        energy. Compare what each stores with what its takeoff uses:
-        """),
-        code("""
-        for (t, method), (j, _) in results.items():
-            b_ = j.budget
-            print(f"{str(t):12s} {method:6s}: stores {b_.elastic:7.1f} J, takeoff uses "
-                  f"{b_.required_full:6.1f} J (kinetic + potential): {b_.elastic / b_.required_full:5.1f}×")
+        Both land within a fraction of a millimetre. The elastic column differs tenfold, and
+        not because the torque jump crouches deeper: the torque method runs the same springs
+        `TORQUE_METHOD_GAIN` times stiffer. Section 2 says why.
         """),
         code("""
         torque, energy = results[(0.8, 0.0), "torque"][0], results[(0.8, 0.0), "energy"][0]
@@ -1907,7 +1983,80 @@ def _nb08() -> Book:
             answer_08_2 = torque.landing_error / max(energy.landing_error, 1e-12)
             """, check_args="torque=torque, energy=energy"),
         md("""
-        ## 2. Sensitivity to k and to the windup time
+        ## 2. Energy used: where the torque chain's work goes
+
+        Put both methods on the same springs, the rig's own (calibrated on the energy budget,
+        notebook 07), and the torque method cannot jump at all:
+        """),
+        code("""
+        from jumplab.controller import max_takeoff_speed
+        from jumplab.controller.model import TORQUE_METHOD_GAIN, method_rig, rig_model
+        v_energy = max_takeoff_speed(rig_model(rig), "energy")
+        v_torque_same = max_takeoff_speed(rig_model(rig), "torque")
+        v_torque = max_takeoff_speed(rig_model(method_rig(rig, "torque")), "torque")
+        print(f"greatest takeoff speed on the rig's springs: energy {v_energy:.2f} m/s, "
+              f"torque {v_torque_same:.2f} m/s")
+        print(f"torque method on springs {TORQUE_METHOD_GAIN:.2f}× stiffer: {v_torque:.2f} m/s")
+        assert v_torque_same < 0.5 * v_energy and abs(v_torque - v_energy) < 0.01
+        """),
+        md("""
+        The seed's torque chain turns torque into motion muscle by muscle: a muscle's torque
+        τ gives the mass m it supports an angular acceleration τ/(m r²), i.e. a tangential
+        push F = τ/r, and the pushes of all muscles are summed into the body's acceleration
+        (notebook 03). The pushes at the hip, knee and ankle point different ways (each is
+        tangent to a different circle, about a different joint), so most of them cancel in
+        the sum, and the springs' work, Σ τ dθ, is far more than the body receives. A body
+        of linked segments obeying Newton's laws cannot do that: the work of its springs
+        reappears as kinetic and potential energy. So this is an inconsistency of the seed's
+        chain, like its 0/0 at a straight limb (notebook 02), not a physical loss. The seed
+        found k by hand for each simulation; `jumplab` does the same once, with the factor
+        `calibrate_stiffness(rig, method="torque")` finds (notebook 07), and the torque method
+        runs its springs that much stiffer.
+
+        Measure the share directly from each jump's budget: kinetic plus potential energy at
+        takeoff over the elastic energy the springs released in the push (stored at the
+        windup minus what is left at takeoff). The energy method is shown with the fuller
+        budget, the one that pays for the rise, on targets it can reach with it:
+        """),
+        code("""
+        budget_targets = [(0.3, 0.0), (0.5, 0.0), (0.4, 0.1), (0.5, -0.2)]
+        variants = (("torque", "torque", {}), ("energy, fuller budget", "energy", {"energy_budget": "full"}),
+                    ("energy, seed's budget", "energy", {}))
+        rows = ["| target | method | stored (J) | released (J) | kinetic + potential (J) | share |",
+                "|---|---|---|---|---|---|"]
+        share = {}
+        for t in budget_targets:
+            for name, method, opts in variants:
+                b_ = jl.plan_jump(rig, t, method=method, n_samples=n_samples, **opts).budget
+                released = b_.elastic - b_.remaining
+                share[t, name] = b_.required_full / released
+                rows.append(f"| {t} | {name} | {b_.elastic:.0f} | {released:.0f} | "
+                            f"{b_.required_full:.0f} | {share[t, name]:.2f} |")
+        display(Markdown("\\n".join(rows)))
+        s_t = np.array([share[t, "torque"] for t in budget_targets])
+        s_f = np.array([share[t, "energy, fuller budget"] for t in budget_targets])
+        s_s = np.array([share[t, "energy, seed's budget"] for t in budget_targets])
+        print(f"torque chain: {100 * s_t.min():.0f}-{100 * s_t.max():.0f} % of the released work "
+              "becomes kinetic + potential energy")
+        print(f"energy method, fuller budget: {100 * s_f.min():.0f}-{100 * s_f.max():.0f} %")
+        print(f"energy method, seed's budget: {100 * s_s.min():.0f}-{100 * s_s.max():.0f} %")
+        assert np.all(s_t < 0.25)                        # most of the work is lost in the chain
+        assert np.all((s_f > 0.75) & (s_f < 1.1))        # the budget closes
+        assert np.all(s_s > 1.1)                         # the seed's budget: rise for free
+        """),
+        md("""
+        Read the three rows of each target together. The torque chain keeps only the
+        fraction printed above of the work its springs do; the rest vanishes in the
+        cancelling pushes. The energy method with the fuller budget closes its books to
+        within the slack of its crouch search. With the seed's budget it spends *more* than
+        the springs released, by about the potential energy of the rise (notebook 07): the
+        energy method has a gap of its own, just a smaller and opposite one.
+        """),
+        Ex("08.3", """
+            answer_08_3 = (torque.budget.kinetic + torque.budget.potential) / (torque.budget.elastic - torque.budget.remaining)
+            """, check_args="torque=torque"),
+        md("""
+        ## 3. Sensitivity to k and to the windup time
 
         Both methods need constants: the muscle stiffness and the windup time. Scale every k,
         or change the windup time, and replan. The panel keeps every setting you try on the
@@ -1939,7 +2088,18 @@ def _nb08() -> Book:
         for a in ax:
             a.set_ylabel("landing error (mm)"); a.legend(fontsize=7)
         plt.show()
-        assert np.isfinite(sens_k["energy"]).all()
+        for m in sens_k:
+            lost = [s for s, e in zip(scales, sens_k[m]) if not np.isfinite(e)]
+            print(f"{m}: out of reach at k × {lost}" if lost else f"{m}: every stiffness reaches 0.8 m")
+        stiff = np.array(scales) >= 1.0
+        assert all(np.isfinite(np.array(sens_k[m])[stiff]).all() for m in sens_k)
+        assert all(np.nanmax(sens_k[m]) < 1e-3 for m in sens_k)
+        """),
+        md("""
+        Where a method can reach the target at all, the landing error stays below a
+        millimetre: the thrust is solved for the target, whatever k and the windup time are.
+        What k changes is whether the target is reachable (reach grows like √k, notebook
+        09) and how deep the crouch must be.
         """),
         code("""
         from jumplab.widgets.compare import sensitivity_panel
@@ -1952,7 +2112,7 @@ def _nb08() -> Book:
         sens.set(k_scale=1.0)
         """),
         md("""
-        ## 3. Landing error over a grid of targets
+        ## 4. Landing error over a grid of targets
         """),
         code("""
         xs = np.linspace(0.3, 1.2, scaled(10, 4))
@@ -1964,7 +2124,7 @@ def _nb08() -> Book:
                     try:
                         maps[m][i, j] = jl.plan_jump(rig, (float(x), float(y)), method=m,
                                                      n_samples=scaled(128, 16)).landing_error
-                    except jl.UnreachableTargetError:
+                    except jl.JumpLabError:
                         pass
         fig, ax = plt.subplots(1, 2, figsize=(10, 3.2), sharey=True)
         for a, m in zip(ax, maps):
@@ -1977,7 +2137,7 @@ def _nb08() -> Book:
         assert np.isfinite(maps["energy"]).any()
         """),
         md("""
-        ## 4. One target, both jumps
+        ## 5. One target, both jumps
         """),
         code("""
         from jumplab.widgets.compare import compare_panel
@@ -1994,6 +2154,10 @@ def _nb08() -> Book:
         "Both methods land on target; the thrust solve refines whatever the windup chose.",
         "They differ in what they sample for (acceleration against energy), hence in windup "
         "depth, stored energy and planning time.",
+        "On the same springs the energy method's budget closes (with the fuller budget), while "
+        "the seed's torque chain turns only a small share of its springs' work into motion and "
+        "needs them TORQUE_METHOD_GAIN ≈ 16.9× stiffer: an inconsistency of the chain, not a "
+        "physical loss.",
         "The stiffness and the windup time change what is reachable and how deep the crouch is.",
     ]
     b.next_steps = [
@@ -2153,21 +2317,28 @@ def _nb09() -> Book:
         md("""
         **Very short windups.** The seed's windup acceleration is $(v_0 - v_{initial})/t_{windup}$:
         halve the windup time and the acceleration doubles. Nothing in the model limits how fast
-        the crouch itself may happen, so the controller plans even a 10 ms windup, a crouch of
-        a single frame at a speed no body has; only a windup time of zero or less is refused.
+        the crouch itself may happen, so the controller plans even a 10 ms windup: the same
+        deep crouch, reached within a single frame at a speed no body has (the pelvis jumps
+        down between two frames at 60 fps). The landing is still on target, because the push
+        after the crouch is the same; only a windup time of zero or less is refused.
         """),
         code("""
         v0 = jump.planned_velocity
-        for tw in (0.3, 0.1, 0.03, 0.01):
+        steps = []
+        for tw in (0.3, 0.1, 0.05, 0.01):
             a = eq.windup_acceleration(v0, None, tw)
             j = jl.plan_jump(rig, (1.0, 0.0), method="energy", t_windup=tw, n_samples=n_samples)
             mw = j.motion
             wind = np.array([s is jl.Stage.WINDUP for s in mw.stages])
-            drop = mw.root_position[0, 1] - mw.root_position[wind, 1].min()
+            drop = mw.root_position[0, 1] - j.windup.pelvis[1]     # standing to the crouch
+            step = np.abs(np.diff(mw.root_position[:wind.sum() + 1, 1])).max()
+            steps.append(step / drop)
+            assert mw.root_position[wind, 1].max() <= mw.root_position[0, 1] + 1e-9
             print(f"t_windup = {tw:5.2f} s: seed's |a| = {np.linalg.norm(a):6.1f} m/s^2 "
                   f"({np.linalg.norm(a) / 9.81:4.1f} g), {wind.sum():2d} windup frames, "
-                  f"crouch {100 * drop:.1f} cm at {drop / tw:.2f} m/s, "
-                  f"landing error {j.landing_error:.1e} m")
+                  f"crouch {100 * drop:.1f} cm at {drop / tw:5.2f} m/s on average, the pelvis "
+                  f"drops up to {100 * step:.1f} cm in one frame; landing error {j.landing_error:.1e} m")
+        assert steps[0] < 0.5 and steps[-1] > 0.9      # the whole crouch in one frame
         try:
             jl.plan_jump(rig, (1.0, 0.0), t_windup=0.0)
             raise AssertionError("a zero windup time should be refused")

@@ -302,8 +302,10 @@ class BudgetPanel(_Planning):
 
     Sliders: ``x`` (target distance, m), ``budget`` ("kinetic": the seed's check, "full": the
     fuller budget), passed to the planner as ``energy_budget=``. Result keys: ``elastic``,
-    ``kinetic``, ``potential``, ``required_seed``, ``required_full``, ``covers_kinetic``,
-    ``covers_full``, ``landing_error``, ``depth``.
+    ``kinetic``, ``potential``, ``remaining`` (elastic energy left at takeoff),
+    ``required_seed``, ``required_full``, ``covers_kinetic``, ``covers_full``,
+    ``landing_error``, ``depth`` and ``message``. A target out of reach for that budget keeps
+    the last drawing, gives NaN (False for the checks) and says why in ``message``.
     """
 
     readout = (("elastic", "stored elastic energy {:.1f} J"),
@@ -338,16 +340,21 @@ class BudgetPanel(_Planning):
     def compute(self, x: float, budget: str) -> dict[str, Any]:
         jump, _, msg = self.plan(self.rig, (x, 0.0), "energy", energy_budget=budget)
         if jump is None:
-            return {**self.result, "message": msg}
+            nan = float("nan")
+            return {**dict.fromkeys(("elastic", "kinetic", "potential", "remaining",
+                                     "required_seed", "required_full", "landing_error",
+                                     "depth"), nan),
+                    "covers_kinetic": False, "covers_full": False, "message": msg}
         b = jump.budget
-        vals = [b.elastic, b.kinetic, b.potential, getattr(b, "remaining", 0.0)]
+        vals = [b.elastic, b.kinetic, b.potential, float(getattr(b, "remaining", 0.0))]
         for bar, v in zip(self.bars, vals, strict=True):
             bar.set_height(v)
         self.seed_line.set_ydata([b.required_seed] * 2)
         self.full_line.set_ydata([b.required_full] * 2)
         self.ax.set_ylim(0, 1.25 * max(max(vals), b.required_full, 1.0))
         return {"elastic": float(b.elastic), "kinetic": float(b.kinetic),
-                "potential": float(b.potential), "required_seed": float(b.required_seed),
+                "potential": float(b.potential), "remaining": vals[3],
+                "required_seed": float(b.required_seed),
                 "required_full": float(b.required_full), "covers_kinetic": b.covers_kinetic,
                 "covers_full": b.covers_full, "landing_error": float(jump.landing_error),
                 "depth": windup_depth(jump.motion), "message": ""}

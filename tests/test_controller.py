@@ -295,3 +295,19 @@ def test_short_windups_crouch_without_overshoot(rig2, t_windup):
     assert np.all(y <= standing + 1e-9)
     assert np.all(np.isfinite(j.motion.positions))
     assert j.landing_error < 1e-3
+
+
+def test_landing_springs_absorb_the_impact(rig2):
+    """The leg springs take part in the landing: stiffer springs stop the crouch sooner, and
+    the body still ends standing and balanced."""
+    from jumplab.controller.landing import spring_push
+
+    drop, force = spring_push(rig_model(rig2))
+    assert force[0] == 0.0 and np.all(force[1:] > 0.0)
+    soft = jl.plan_jump(rig2, (0.6, 0.0), method="energy", n_samples=N)
+    stiff_rig = rig2.with_stiffness(4.0)
+    stiff = jl.plan_jump(stiff_rig, (0.6, 0.0), method="energy", n_samples=N)
+    assert 0.0 < stiff.landed.depth < soft.landed.depth
+    assert soft.balanced and stiff.balanced
+    y = soft.motion.root_position[soft.motion.stage_frames(jl.Stage.LANDING), 1]
+    assert y[-1] == pytest.approx(rig_model(rig2).standing_pelvis[1], abs=2e-3)

@@ -1,11 +1,20 @@
 """Stage 5, landing: the feet touch down on the target and the legs absorb the impact.
 
 At touchdown the character is in the landing pose with the feet flat on the target's ground;
-from then on the feet stay planted. The pelvis, carrying the touchdown velocity, is pulled back
-to its standing place above the feet by a discrete PD controller (the legs acting as a
-spring-damper: critically damped, so the crouch deepens, stops and rises without overshoot),
-the legs following by planted-feet IK. The character ends standing, and ``balanced`` says
-whether its CoM is then over the support polygon.
+from then on the feet stay planted. The pelvis, carrying the touchdown velocity, is driven back
+to its standing place above the feet by two things: the leg springs, which the crouch
+compresses, push it up with the force -dE/dy of their elastic energy E(y) along the crouch
+(the same springs that stored the windup energy; :func:`spring_push`), and a discrete PD
+controller pulls it toward standing (critically damped on its own, so the crouch deepens,
+stops and rises back). The legs follow by planted-feet IK. The character ends standing, and
+``balanced`` says whether its CoM is then over the support polygon.
+
+Vertically, with M the body mass, e the pelvis offset from standing and Δt the step,
+
+    ë = ω² (-e) + k_d (-(ė)) + F_spring(e) / M,    F_spring = -dE/de ≥ 0 in a crouch,
+
+stepped explicitly (the PD in its discrete form, k_d = 2ω / Δt per step); horizontally the PD
+alone stops the body.
 
 >>> round(settle_time(10.0), 3)
 0.8
@@ -19,7 +28,7 @@ import numpy as np
 
 from .. import balance
 
-__all__ = ["LandingResult", "settle_time", "land", "OMEGA"]
+__all__ = ["LandingResult", "settle_time", "land", "spring_push", "OMEGA"]
 
 #: Natural frequency of the landing spring-damper, rad/s.
 OMEGA = 10.0
@@ -63,6 +72,39 @@ class LandingResult:
     final_com: np.ndarray
 
 
+def spring_push(model, n: int = 48) -> tuple[np.ndarray, np.ndarray]:
+    """The leg springs' upward push on the body along a straight crouch (feet planted).
+
+    Returns ``(drop, force)``, each shape (n,): pelvis drops below standing, evenly spaced
+    from 0 to the balance prism's deepest crouch, m, and the springs' upward push
+    dE/d(drop) ≥ 0, N (the energy grows as the crouch deepens; central differences of the
+    elastic energy of the planted poses; one batched IK call, cached per rig).
+
+    >>> import jumplab as jl
+    >>> from jumplab.controller.model import rig_model
+    >>> drop, force = spring_push(rig_model(jl.humanoid_2d()))
+    >>> bool(force[0] == 0.0 and force[-1] > 0.0 and np.all(np.diff(drop) > 0))
+    True
+    """
+    key = ("landing_push", int(n))
+    hit = model.cache.get(key)
+    if hit is not None:
+        return hit
+    from .. import muscles as mus
+
+    depth = float(model.standing_pelvis[1] - model.crouch_low)
+    drop = np.linspace(0.0, depth, n)
+    rows = np.repeat(model.standing_pelvis[None], n, axis=0)
+    rows[:, 1] -= drop
+    q, _, _ = model.plant(rows)
+    energy = mus.total_energy(model.rig, q)
+    force = np.maximum(np.gradient(energy, drop), 0.0)
+    force[0] = 0.0                               # no compression, no push at standing
+    out = (drop, force)
+    model.cache[key] = out
+    return out
+
+
 def land(model, touchdown_root, touchdown_velocity, landing, times,
          omega: float = OMEGA) -> LandingResult:
     """Stage 5 frames at ``times`` (k,) after touchdown.
@@ -87,6 +129,8 @@ def land(model, touchdown_root, touchdown_velocity, landing, times,
     dt = (times[1] - times[0]) / sub if k > 1 else 1.0 / 240.0
     n_steps = int(np.ceil((times[-1] if k else 0.0) / dt)) + 1
     track = root_td + model.pd_response(omega, dt, n_steps)[:, 1:] * v
+    # vertical: the PD together with the leg springs' push (module docstring)
+    track[:, 1] = root_td[1] + _vertical_crouch(model, float(v[1]), omega, dt, n_steps)
     # the legs cannot lengthen past standing: keep the pelvis at or below its standing height
     track[:, 1] = np.minimum(track[:, 1], root_td[1])
     idx = np.clip(np.rint(times / dt).astype(int), 0, n_steps)
@@ -106,3 +150,39 @@ def land(model, touchdown_root, touchdown_velocity, landing, times,
     return LandingResult(landing=np.asarray(landing, float), shift=shift, times=times,
                          pelvis=pelvis, angles=q, root_rotation=rot, depth=depth,
                          balanced=ok, final_com=np.asarray(com, float))
+
+
+def _vertical_crouch(model, v0: float, omega: float, dt: float, n_steps: int) -> np.ndarray:
+    """Pelvis offset from standing (≤ 0 in a crouch) after each of ``n_steps`` explicit steps,
+    shape (n_steps + 1,), from e = 0 with vertical speed ``v0`` (module docstring).
+
+    The PD is the seed's discrete law u = kp e + kd (e - e_prev) of :mod:`jumplab.control`,
+    written out in floats here because it runs once per step of every plan."""
+    from ..control import kd_discrete
+
+    drop_tab, force_tab = spring_push(model)
+    h = float(drop_tab[1] - drop_tab[0])
+    deepest = float(drop_tab[-1])
+    kp, kd = omega**2, kd_discrete(2.0 * omega, dt)
+    inv_m = 1.0 / model.mass
+    e, ev, prev = 0.0, float(v0), 0.0
+    out = np.empty(int(n_steps) + 1)
+    out[0] = e
+    last = len(force_tab) - 1
+    for i in range(int(n_steps)):
+        err = -e
+        u = kp * err + kd * (err - prev)
+        prev = err
+        push = 0.0
+        if e < 0.0:                                   # linear interpolation of the push
+            x = -e / h
+            j = min(int(x), last - 1)
+            w = x - j
+            push = (1.0 - w) * force_tab[j] + w * force_tab[j + 1]
+        ev += (u + push * inv_m) * dt
+        e = min(e + ev * dt, 0.0)
+        if e == 0.0 and ev > 0.0:
+            ev = 0.0                                  # back at standing: the legs stop
+        e = max(e, -deepest)                          # no deeper than the deepest crouch
+        out[i + 1] = e
+    return out

@@ -78,3 +78,14 @@ def test_panel_renders_into_its_output():
     n = len(p.png())
     p.sliders["theta"].value = 120.0
     assert p.output.outputs and len(p.png()) > 0 and n > 0
+
+
+def test_derivation_shows_one_number_for_a_velocity_vector():
+    """A scalar-speed equation given a velocity vector: the numeric call and the symbolic form
+    agree on one number (not one per component)."""
+    from jumplab import equations as eq
+    from jumplab.widgets.derivation import derivation
+
+    d = derivation(eq.kinetic_energy, m=70.0, v=[2.4, 2.5])
+    assert np.shape(d.symbolic_value) == np.shape(d.value) == ()
+    assert float(d.symbolic_value) == pytest.approx(float(d.value), rel=1e-12)

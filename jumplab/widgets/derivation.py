@@ -23,6 +23,27 @@ import numpy as np
 __all__ = ["Derivation", "derivation", "equation_table"]
 
 
+def _symbolic_args(equation: Any, args: dict) -> dict:
+    """Arguments for the symbolic form: a velocity vector given where the symbolic form takes
+    a scalar speed (``kinetic_energy(m, v)``) is passed as its length, so both layers answer
+    the same question.
+
+    >>> from jumplab import equations as eq
+    >>> _symbolic_args(eq.kinetic_energy, {"m": 2.0, "v": [3.0, 4.0]})["v"]
+    5.0
+    """
+    vectors = set(getattr(equation, "vectors", ()))
+    out = {}
+    for name, value in args.items():
+        a = np.asarray(value, dtype=float) if not isinstance(value, str) else None
+        if (a is not None and name not in vectors and a.ndim >= 1 and a.shape[-1] in (2, 3)
+                and name in ("v", "v0")):
+            out[name] = float(np.linalg.norm(a)) if a.ndim == 1 else np.linalg.norm(a, axis=-1)
+        else:
+            out[name] = value
+    return out
+
+
 class Derivation:
     """An equation's steps, result and (optionally) a worked number, as Markdown."""
 
@@ -31,7 +52,8 @@ class Derivation:
         self.steps = steps
         self.args = args
         self.value = equation(**args) if args else None
-        self.symbolic_value = equation.lambdified(**args) if args else None
+        self.symbolic_value = (equation.lambdified(**_symbolic_args(equation, args))
+                               if args else None)
 
     def markdown(self) -> str:
         import sympy as sp

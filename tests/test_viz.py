@@ -209,3 +209,17 @@ def test_viz_import_does_not_load_pyvista():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.split() == ["False", "False"]
+
+
+def test_limit_editor_clamps_the_pose_into_new_limits():
+    rig = jl.humanoid_2d()
+    q = np.zeros(rig.n_dof)
+    knee = rig.dof_index("knee_l.flex")
+    q[knee] = np.radians(90.0)
+    pose = (q, np.asarray(rig.root.offset, float), np.asarray(0.0))
+    ed = viz.limit_editor(rig, pose, dofs=["knee_l.flex"], size=(200, 200))
+    before = np.array(ed.character.joint_handle.obj.get_offsets()).copy()
+    ed.sliders["knee_l.flex"].value = (0.0, 30.0)
+    assert ed.pose[0][knee] == pytest.approx(np.radians(30.0))
+    after = np.array(ed.character.joint_handle.obj.get_offsets())
+    assert not np.allclose(before, after)          # the shank moved with the clamped knee

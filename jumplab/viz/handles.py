@@ -101,7 +101,8 @@ def draw_limits(scene: Scene, rig: Any, pose: Any = None, *, radius: float = 0.0
 
 class LimitEditor:
     """Sliders (degrees) for chosen joints' limits; moving one rebuilds the rig with
-    ``rig.with_limits`` and moves the arcs.
+    ``rig.with_limits`` and moves the arcs. A pose outside the new limits is clamped into them
+    and the character moves with it.
 
     Attributes
     ----------
@@ -146,8 +147,23 @@ class LimitEditor:
         name = change["owner"].description
         lo, hi = np.radians(change["new"])
         self.rig = self.rig.with_limits({name: (float(lo), float(hi))})
-        arcs = limit_arcs(self.rig, self.pose, radius=self.radius, dofs=[name])
-        self.scene.update(self.handles[name], points=arcs[name])
+        # the pose must respect the new limits: clamp it and move the character there
+        angles, root_position, root_rotation = self.pose
+        limits = np.asarray(self.rig.limits)
+        clamped = np.clip(angles, limits[:, 0], limits[:, 1])
+        if not np.array_equal(clamped, angles):
+            self.pose = (clamped, root_position, root_rotation)
+            kin = self.rig.fk(*self.pose)
+            self.character.update(kin.positions, kin.tips)
+            self.scene.update(self.handles[name], points=limit_arcs(
+                self.rig, self.pose, radius=self.radius, dofs=[name])[name])
+            for other in self.handles:               # the arcs ride on the moved limbs
+                if other != name:
+                    arc = limit_arcs(self.rig, self.pose, radius=self.radius, dofs=[other])
+                    self.scene.update(self.handles[other], points=arc[other])
+        else:
+            arcs = limit_arcs(self.rig, self.pose, radius=self.radius, dofs=[name])
+            self.scene.update(self.handles[name], points=arcs[name])
         self.image.value = self.scene.png_bytes()
 
     def _ipython_display_(self) -> None:

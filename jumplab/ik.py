@@ -717,7 +717,7 @@ def plant_feet(
                    (b, rig.n_dof))
     if not np.all(np.isfinite(q)):
         raise JumpLabError("angles must be finite, got NaN or inf")
-    rest = rig.fk()
+    rest, planted = _rest_state(rig)
     for leg in rig.legs:
         _leg_check(rig, leg)
         ih, ik_, ia, it = (rig.index(n) for n in (leg.hip, leg.knee, leg.ankle, leg.toe))
@@ -729,8 +729,12 @@ def plant_feet(
             q[:, da + d] = 0.0
         if rig.joints[it].n_dof:
             q[:, dt] = 0.0
-        # world pose of the hip's parent frame for these pelvis poses (legs straight)
-        kin = rig.fk(q, pp, rr)
+    # world pose of each hip's parent frame for these pelvis poses (legs straight): one FK
+    # serves every leg, since no leg's angles move another leg's hip
+    kin = rig.fk(q, pp, rr)
+    for leg in rig.legs:
+        ih, ik_, ia, it = (rig.index(n) for n in (leg.hip, leg.knee, leg.ankle, leg.toe))
+        dh, dk, da, dt = (int(rig.dof_start[i]) for i in (ih, ik_, ia, it))
         hipw = kin.positions[:, ih]
         target = rest.positions[ia]
         d = target - hipw  # (B, dim)
@@ -768,11 +772,27 @@ def plant_feet(
     clipped = np.clip(q, lim[:, 0], lim[:, 1])
     within = np.all(np.abs(clipped - q) <= 1e-12, axis=-1)
     q = clipped
-    planted = rig.contact_points()
     now = rig.contact_points(q, pp, rr)
     residual = np.linalg.norm(now - planted, axis=-1).max(axis=-1)
     reached = within & (residual <= tol)
     return IKResult(q, residual, np.ones(b, dtype=int), reached)
+
+
+_REST: dict[int, tuple[object, object, np.ndarray]] = {}
+
+
+def _rest_state(rig) -> tuple[object, np.ndarray]:
+    """The rest-pose kinematics and ground contacts of ``rig`` (cached per rig object; rigs
+    are immutable, and a changed rig is a new object)."""
+    hit = _REST.get(id(rig))
+    if hit is not None and hit[0] is rig:
+        return hit[1], hit[2]
+    rest = rig.fk()
+    planted = rig.contact_points()
+    if len(_REST) > 64:
+        _REST.clear()
+    _REST[id(rig)] = (rig, rest, planted)
+    return rest, planted
 
 
 def _frame(u: np.ndarray, w: np.ndarray) -> np.ndarray:

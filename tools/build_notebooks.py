@@ -2377,7 +2377,8 @@ def _nb10() -> Book:
         md("""
         One drawing interface serves 2D and 3D: `jl.viz.make_scene(dim)` makes a scene and the
         same calls draw on it. The pyvista backend (`backend="pyvista"`) renders the same
-        calls in 3D off screen; here we use matplotlib for both dimensions.
+        calls in 3D off screen; most cells here use matplotlib for both dimensions, and the
+        ghosts are drawn once more with pyvista.
         """),
         code("""
         from jumplab import viz
@@ -2420,6 +2421,23 @@ def _nb10() -> Book:
         """),
         code("""
         imgs = pair(lambda s, j: viz.draw_ghosts(s, j.motion, every=6), "ghosts")
+        """),
+        md("""
+        The same calls on the pyvista backend draw the 3D ghosts as tubes, rendered off screen
+        (in JupyterLab, `scene.show()` opens it interactively when trame is installed).
+        """),
+        code("""
+        scene = viz.make_scene(3, backend="pyvista", size=(480, 360))
+        box = viz.view.world_box(jump3.motion, jump3.target)
+        viz.view.draw_ground(scene, box)
+        viz.draw_ghosts(scene, jump3.motion, every=6)
+        scene.fit(box)
+        tubes = scene.image()
+        scene.close()
+        fig, ax = plt.subplots(figsize=(5, 3.8))
+        ax.imshow(tubes); ax.set_axis_off(); ax.set_title("ghosts (3D, pyvista)")
+        plt.show()
+        assert tubes.shape[:2] == (360, 480) and tubes.std() > 5     # rendered, not blank
         """),
         Ex("10.2", 'answer_10_2 = "ghosts"'),
         md("""

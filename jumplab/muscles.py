@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Literal, NamedTuple
 
 import numpy as np
 
+from .equations.muscle import general_length_kernel
 from .errors import JumpLabError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -133,8 +134,9 @@ class MuscleTable(NamedTuple):
 def spring_length(r1, r2, theta) -> np.ndarray:
     """Muscle length ``s`` by the law of cosines, ``s² = r1² + r2² + 2 r1 r2 cos θ``.
 
-    Evaluated as ``s² = (r1 - r2)² + 4 r1 r2 cos²(θ/2)``, which equals ``2 r cos(θ/2)`` for
-    equal anchors and stays accurate at θ = 0 and θ = π.
+    This is :data:`jumplab.equations.spring_length_general` (evaluated as
+    ``s² = (r1 - r2)² + 4 r1 r2 cos²(θ/2)``, which equals ``2 r cos(θ/2)`` for equal anchors
+    and stays accurate at θ = 0 and θ = π).
 
     Parameters
     ----------
@@ -153,10 +155,8 @@ def spring_length(r1, r2, theta) -> np.ndarray:
     >>> float(spring_length(0.3, 0.4, np.pi / 2))    # right angle: 3-4-5 triangle
     0.5
     """
-    r1 = np.asarray(r1, dtype=float)
-    r2 = np.asarray(r2, dtype=float)
-    c = np.cos(0.5 * np.asarray(theta, dtype=float))
-    return np.sqrt((r1 - r2) ** 2 + 4.0 * r1 * r2 * c * c)
+    return general_length_kernel(np.asarray(r1, dtype=float), np.asarray(r2, dtype=float),
+                                 np.asarray(theta, dtype=float))
 
 
 def moment_arm(r1, r2, theta) -> np.ndarray:

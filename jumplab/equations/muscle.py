@@ -240,8 +240,21 @@ def spring_length_general(r1: ArrayLike, r2: ArrayLike, theta: ArrayLike) -> np.
     r1 = ck.positive("r1", r1, "m")
     r2 = ck.positive("r2", r2, "m")
     theta = _angle(theta)
-    s2 = r1**2 + r2**2 + 2.0 * r1 * r2 * np.cos(theta)
-    return np.sqrt(np.maximum(s2, 0.0))
+    return general_length_kernel(r1, r2, theta)
+
+
+def general_length_kernel(r1: np.ndarray, r2: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """The numpy kernel of :func:`spring_length_general`, without argument checks, for hot
+    paths that pass validated float arrays (:mod:`jumplab.muscles`).
+
+    The law of cosines s² = r1² + r2² + 2 r1 r2 cos θ, written as
+    (r1 - r2)² + 4 r1 r2 cos²(θ/2): no cancellation near θ = π.
+
+    >>> float(general_length_kernel(np.float64(0.3), np.float64(0.4), np.pi / 2))
+    0.5
+    """
+    c = np.cos(0.5 * theta)
+    return np.sqrt((r1 - r2) ** 2 + 4.0 * r1 * r2 * c * c)
 
 
 # --------------------------------------------------------------------------------------------

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import equations as eq
 from ..errors import JumpLabError
 from ..stages import Stage
 
@@ -63,8 +64,6 @@ def demo_motion(rig: Any, target: Any = (1.0, 0.0), *, t_air: float = 0.5, fps: 
     target = np.asarray(target, dtype=float).ravel()
     if target.shape != (dim,) or not np.all(np.isfinite(target)):
         raise JumpLabError(f"target must be {dim} finite numbers, got {target.tolist()}")
-    g = np.zeros(dim)
-    g[1] = -9.81
     dt = 1.0 / fps
     n_w, n_t = round(t_windup * fps), round(t_thrust * fps)
     n_a, n_l = max(round(t_air * fps), 2), round(t_landing * fps)
@@ -96,8 +95,8 @@ def demo_motion(rig: Any, target: Any = (1.0, 0.0), *, t_air: float = 0.5, fps: 
     i0, i1 = n_w + n_t - 1, n - n_l
     p0, p1 = root[i0], root[i1]
     T = (i1 - i0) * dt
-    v0 = (p1 - p0) / T - 0.5 * g * T
-    t = (np.arange(i0 + 1, i1) - i0)[:, None] * dt
-    root[i0 + 1:i1] = p0 + v0 * t + 0.5 * g * t * t
+    v0 = eq.takeoff_velocity(p0, p1, T)
+    t = (np.arange(i0 + 1, i1) - i0) * dt
+    root[i0 + 1:i1] = eq.ballistic_position(p0, v0, t)
     times = np.arange(n) * dt
     return Motion.from_angles(rig, times, stages, angles, root, rr, fps=fps, on_ground=ground)

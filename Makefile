@@ -32,7 +32,7 @@ notebooks: $(STAMP)
 
 ## make lab: the same set-up, then JupyterLab on notebooks/
 lab: $(STAMP)
-	$(VENV)/bin/jupyter lab notebooks/
+	$(VENV)/bin/jupyter lab notebooks/ $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 ## make figures: regenerate every figure in figures/
 figures: $(STAMP)

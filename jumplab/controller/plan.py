@@ -30,7 +30,7 @@ from .reach import check_reach, farthest_reachable, max_takeoff_speed
 from .thrust import ThrustResult, solve_thrust
 
 __all__ = ["plan_jump", "Jump", "METHODS", "DEFAULT_T_WINDUP", "DEFAULT_SAMPLES",
-           "MAX_WINDUP_ACCELERATION"]
+           "MAX_WINDUP_ACCELERATION", "MAX_THRUST_CORRECTIONS"]
 
 #: The controller's methods: the seed's two, and "physics" (the jump is an engine simulation,
 #: :mod:`.engine_plan`).
@@ -44,6 +44,9 @@ DEFAULT_SAMPLES = 256
 #: 0.25-0.35 s (N. P. Linthorne 2001, Am. J. Phys. 69, 1198); 5 g leaves room for the seed's
 #: short windups while refusing a crouch no body could make (a 10 ms windup asks about 32 g).
 MAX_WINDUP_ACCELERATION = 5.0
+#: Most Newton corrections ``plan_jump(..., thrust_corrections=n)`` accepts (the default solve
+#: stops after 10; a solve that has not landed by then is not helped by more).
+MAX_THRUST_CORRECTIONS = 50
 
 
 @dataclass(frozen=True)
@@ -197,6 +200,24 @@ def _validate(rig, target, method, t_air, apex_height, t_windup, n_samples, fps,
     return tgt, tw, n, fps
 
 
+def _check_corrections(thrust_corrections, method: str) -> int | None:
+    """``thrust_corrections`` as an int (or None, the default solve); a JumpLabError naming
+    the value otherwise."""
+    if thrust_corrections is None:
+        return None
+    n = thrust_corrections
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise JumpLabError(f"thrust_corrections must be a whole number from 0 to "
+                           f"{MAX_THRUST_CORRECTIONS} or None, got {n!r}")
+    if not 0 <= n <= MAX_THRUST_CORRECTIONS:
+        raise JumpLabError(f"thrust_corrections must be from 0 to {MAX_THRUST_CORRECTIONS} "
+                           f"(MAX_THRUST_CORRECTIONS), got {n!r}")
+    if method == "physics":
+        raise JumpLabError("thrust_corrections applies to the 'torque' and 'energy' methods "
+                           "(the seed's thrust solve); the 'physics' method aims in the engine")
+    return int(n)
+
+
 def _check_windup_acceleration(path: PathEstimate, g: float) -> None:
     r"""Refuse a windup whose acceleration |v0 - v_initial| / t_windup exceeds
     :data:`MAX_WINDUP_ACCELERATION` times ``g``; the message gives the shortest windup time
@@ -243,6 +264,7 @@ def plan_jump(
     form: str = "true",
     inertia: str = "supported",
     energy_budget: str = "kinetic",
+    thrust_corrections: int | None = None,
 ) -> Jump:
     """Plan a jump of ``rig`` that lands its feet on ``target``.
 
@@ -283,6 +305,16 @@ def plan_jump(
         Reading of the seed's I = m r² (see :mod:`jumplab.controller.model`).
     energy_budget : ``"kinetic"`` or ``"full"``
         What the energy method's crouch must store: ½ M v² (the seed) or also M g Δh.
+    thrust_corrections : int, optional
+        Newton corrections the thrust may make to its push so that the flight lands on the
+        target (:func:`~.thrust.solve_thrust`), 0 to :data:`MAX_THRUST_CORRECTIONS`. Default
+        None: correct until the landing is within :data:`LANDING_TOLERANCE` (at most 10
+        steps), and refuse a target no candidate crouch lands on. A number n: at most n
+        corrections for every thrust the plan solves (the energy method's budget rounds and
+        the shaped pushes of stage 4 too), and the jump is kept however far it lands, so
+        ``landing_error`` measures what n corrections leave. 0 is the seed's single pass: the
+        push from the windup along the planned takeoff velocity, at the planned speed
+        (energy) or from the crouch that gives it (torque), never corrected.
 
     Returns
     -------
@@ -296,7 +328,21 @@ def plan_jump(
     UnreachableTargetError
         The target needs more takeoff speed than the rig's muscles give; the error names the
         farthest reachable point in that direction.
+
+    Examples
+    --------
+    The seed's open-loop thrust against the solved one (the windup is the same):
+
+    >>> import jumplab as jl
+    >>> rig = jl.humanoid_2d()
+    >>> one_pass = jl.plan_jump(rig, (0.8, 0.0), method="torque", thrust_corrections=0)
+    >>> solved = jl.plan_jump(rig, (0.8, 0.0), method="torque")
+    >>> one_pass.thrust.iterations, round(one_pass.landing_error, 3)   # m
+    (1, 0.009)
+    >>> solved.thrust.iterations, bool(solved.landing_error < 1e-6)
+    (4, True)
     """
+    corrections = _check_corrections(thrust_corrections, method)
     if method == "physics":
         from .engine_plan import plan_physics
 
@@ -338,7 +384,8 @@ def plan_jump(
     # ---------------------------------------------------------------- 3. thrust
     stage = advance(stage, Stage.THRUST)
     visited.append(stage)
-    thr = _thrust_stage(model, path, win, tgt, method, energy_budget, v_max, g, opts)
+    thr = _thrust_stage(model, path, win, tgt, method, energy_budget, v_max, g, opts,
+                        corrections)
 
     # ---------------------------------------------------------------- 4. in-air
     # the flight's angular momentum lands the body upright; the push's end is shaped so that
@@ -346,7 +393,7 @@ def plan_jump(
     stage = advance(stage, Stage.IN_AIR)
     visited.append(stage)
     thr, fly, times = _shape_and_fly(model, rig, path, thr, tw, float(local[1]), fps, g,
-                                     energy_budget, opts)
+                                     energy_budget, opts, corrections)
     t_takeoff = tw + thr.t_thrust
     lean = thr.lean
     pelvis = thr.pelvis0
@@ -430,7 +477,7 @@ def plan_jump(
         thrust=thr, flight=fly, landed=landed, max_speed=float(v_max),
         stages=tuple(visited), yaw=yaw,
         options={"seed": int(seed), "n_samples": n, "fps": fps, **opts,
-                 "energy_budget": energy_budget},
+                 "energy_budget": energy_budget, "thrust_corrections": corrections},
     )
 
 
@@ -493,10 +540,11 @@ def _energy_spent(model, thr, path, budget: str, g: float) -> float:
     return spent
 
 
-def _energy_thrust(model, path, ground, needed, budget, g, opts):
+def _energy_thrust(model, path, ground, needed, budget, g, opts, corrections=None):
     """The energy method from one ground position: crouch to store ``needed``, solve the
     thrust, and while the refined takeoff costs more than the crouch stores, crouch deeper and
-    solve again. Returns (ThrustResult or None, why it failed)."""
+    solve again. With ``corrections`` set every solve gets at most that many Newton steps and
+    any landing error is kept. Returns (ThrustResult or None, why it failed)."""
     aim, speed = None, path.speed
     need = float(needed)
     for _ in range(BUDGET_ROUNDS):
@@ -517,10 +565,11 @@ def _energy_thrust(model, path, ground, needed, budget, g, opts):
             lean = float(lean_a[0])
         try:
             thr = solve_thrust(model, path, pelvis, lean, method="energy",
-                               takeoff_speed=speed, aim=aim, tol=_newton_tol(path), **opts)
+                               takeoff_speed=speed, aim=aim, tol=_newton_tol(path),
+                               corrections=corrections, **opts)
         except JumpLabError as exc:
             return None, ("thrust", str(exc))
-        if not _accepted(thr, path):
+        if corrections is None and not _accepted(thr, path):
             return thr, ("residual", thr.residual)
         have = float(_total_energy(model.rig, thr.table.angles[0, 0]))
         spent = _energy_spent(model, thr, path, budget, g)
@@ -531,19 +580,20 @@ def _energy_thrust(model, path, ground, needed, budget, g, opts):
     return None, ("energy", have, spent)
 
 
-def _torque_thrust(model, path, ground, opts):
+def _torque_thrust(model, path, ground, opts, corrections=None):
     """The torque method from one ground position: the crouch depth whose push gives the
-    planned speed, then the thrust solve. Returns (ThrustResult or None, why it failed)."""
+    planned speed, then the thrust solve (at most ``corrections`` Newton steps, any landing
+    error kept, when it is set). Returns (ThrustResult or None, why it failed)."""
     start = np.asarray(ground, dtype=float).copy()
     aim = _aim(path)
     start[1], lean = wu.torque_crouch(model, path, start, aim,
                                       float(np.linalg.norm(path.v0)), **opts)
     try:
         thr = solve_thrust(model, path, start, lean, method="torque", aim=aim,
-                           tol=_newton_tol(path), **opts)
+                           tol=_newton_tol(path), corrections=corrections, **opts)
     except JumpLabError as exc:
         return None, ("thrust", str(exc))
-    if not _accepted(thr, path):
+    if corrections is None and not _accepted(thr, path):
         return thr, ("residual", thr.residual)
     return thr, None
 
@@ -579,7 +629,8 @@ def _pitch(v) -> float:
     return float(np.atleast_1d(v)[-1])
 
 
-def _shape_and_fly(model, rig, path, thr, tw, ground_y, fps, g, budget, opts):
+def _shape_and_fly(model, rig, path, thr, tw, ground_y, fps, g, budget, opts,
+                   corrections=None):
     """Stage 4 with the push's end shaped so that the body takes off with the angular
     momentum its flight needs to land upright.
 
@@ -626,8 +677,9 @@ def _shape_and_fly(model, rig, path, thr, tw, ground_y, fps, g, budget, opts):
         try:
             cand = solve_thrust(model, path, thr.pelvis0, thr.lean, method=thr.method,
                                 takeoff_speed=thr.takeoff_speed, aim=thr.direction,
-                                tol=_newton_tol(path), bend=b1, **opts)
-            if not _accepted(cand, path):
+                                tol=_newton_tol(path), bend=b1, corrections=corrections,
+                                **opts)
+            if not _shape_lands(cand, thr, path, corrections):
                 break
             if thr.method == "energy":
                 have = float(_total_energy(model.rig, cand.table.angles[0, 0]))
@@ -643,6 +695,20 @@ def _shape_and_fly(model, rig, path, thr, tw, ground_y, fps, g, budget, opts):
             break                  # done, or the bend does not pay: the push resists it
         b0, f0, b1 = b1, f1, b1 - f1 * (b1 - b0) / (f1 - f0)
     return best[1], best[2], best[3]
+
+
+def _shape_lands(cand, thr, path, corrections) -> bool:
+    """Whether a shaped push ``cand`` may replace the push ``thr``: by default when it lands
+    within :data:`LANDING_TOLERANCE`; with limited ``corrections``, when its landing error
+    (residual times air time) is no larger than that of the push it would replace, so that
+    shaping never spends aim the corrections cannot win back."""
+    if corrections is None:
+        return _accepted(cand, path)
+
+    def miss(t):
+        return t.residual * float(path.air_time_from(t.takeoff_com))
+
+    return bool(miss(cand) <= miss(thr))
 
 
 def _replace_table(thr, tb, bend):
@@ -684,7 +750,7 @@ def _accepted(thr, path) -> bool:
     return bool(thr.residual * t_air < LANDING_TOLERANCE)
 
 
-def _thrust_stage(model, path, win, tgt, method, budget, v_max, g, opts):
+def _thrust_stage(model, path, win, tgt, method, budget, v_max, g, opts, corrections=None):
     """Stage 3 over the candidate ground positions of :func:`_candidate_grounds`: the first
     accepted thrust. Raises UnreachableTargetError when no crouch stores the energy the jump
     needs (energy method), JumpLabError when no candidate lands within the tolerance."""
@@ -697,9 +763,10 @@ def _thrust_stage(model, path, win, tgt, method, budget, v_max, g, opts):
     best, reasons = None, []
     for ground in _candidate_grounds(model, path, win):
         if method == "energy":
-            thr, why = _energy_thrust(model, path, ground, needed, budget, g, opts)
+            thr, why = _energy_thrust(model, path, ground, needed, budget, g, opts,
+                                      corrections)
         else:
-            thr, why = _torque_thrust(model, path, ground, opts)
+            thr, why = _torque_thrust(model, path, ground, opts, corrections)
         if why is None:
             return thr
         reasons.append(why)

@@ -355,7 +355,7 @@ def _unpack(model, x, dim, method, fixed):
 def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_speed=None,
                  max_iter: int = 10, tol: float = 1e-6, n_steps: int = N_STEPS,
                  form: str = "true", inertia: str = "supported", aim=None,
-                 bend: float = 0.0) -> ThrustResult:
+                 bend: float = 0.0, corrections: int | None = None) -> ThrustResult:
     """Newton on the thrust line (and depth or speed) so the simulated takeoff lands on target.
 
     Unknowns: elevation (and azimuth in 3D) of the thrust line, and the windup pelvis height
@@ -366,6 +366,11 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
     step is damped and the depth kept inside the balance prism, above a push of
     :data:`~.model.MIN_PUSH`. Stops when the residual is below ``tol`` (m/s) or after
     ``max_iter`` steps.
+
+    With ``corrections = n`` the starting guess gets at most n Newton corrections: the loop
+    evaluates at most n + 1 points (``max_iter`` is then n + 1) and keeps the best of them, so
+    ``corrections=0`` is the seed's single open-loop pass, the push from the starting guess
+    as it is (a stalled start still crouches deeper, which is feasibility, not aim).
 
     Parameters
     ----------
@@ -381,7 +386,19 @@ def solve_thrust(model, path, pelvis0, lean, *, method: str = "torque", takeoff_
         Starting direction of the thrust line (default: the planned velocity's).
     bend : float
         Bend of a shaped push, rad/m (:func:`lean_profile`), held fixed.
+    corrections : int, optional
+        Newton corrections at most, >= 0 (default: up to ``max_iter`` steps).
+
+    Raises
+    ------
+    JumpLabError
+        A bad ``method`` or ``corrections``, or no feasible push.
     """
+    if corrections is not None:
+        if (isinstance(corrections, bool) or not isinstance(corrections, (int, np.integer))
+                or corrections < 0):
+            raise JumpLabError(f"corrections must be a whole number >= 0, got {corrections!r}")
+        max_iter = int(corrections) + 1
     dim = model.dim
     p0 = np.asarray(pelvis0, dtype=float).copy()
     aim = path.v0 if aim is None else np.asarray(aim, dtype=float)

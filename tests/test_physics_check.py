@@ -147,6 +147,21 @@ def test_accelerating_sideways_moves_the_cop_behind_the_com(rig):
     assert tight.results["friction_within_cone"].worst == pytest.approx(np.linalg.norm(a) / 9.81)
 
 
+def test_friction_has_the_tolerance_of_the_frames(rig):
+    # the cone is judged within tol of mu: a slide in the engine reads 0.80-0.81 at mu 0.8
+    n = 30
+    t = np.arange(n) / FPS
+    a = np.zeros(rig.dim)
+    a[0] = 2.0
+    root = rig.root.offset + 0.5 * t[:, None] ** 2 * a
+    ratio = 2.0 / 9.81
+    assert check_physics(standing(rig, root=root), mu=ratio / 1.04).checks[
+        "friction_within_cone"]
+    tight = check_physics(standing(rig, root=root), mu=ratio / 1.06)
+    assert not tight.checks["friction_within_cone"]
+    assert tight.results["friction_within_cone"].limit == pytest.approx(1.05 * ratio / 1.06)
+
+
 def test_a_yaw_spin_up_needs_a_free_moment():
     rig = jl.humanoid_3d()
     n, alpha = 30, 2.0

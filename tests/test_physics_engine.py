@@ -282,6 +282,33 @@ def test_simulated_flight_passes_the_physics_check():
     assert rep.checks["vertical_force_nonnegative"]
 
 
+def _lowest_outside_the_feet(motion) -> float:
+    rig = motion.rig
+    feet = np.zeros(rig.n_joints, bool)
+    for leg in rig.legs:
+        feet |= rig.subtree(leg.ankle)
+    return float(min(motion.positions[:, ~feet, 1].min(), motion.tips[:, ~feet, 1].min()))
+
+
+def test_a_fallen_body_lies_on_the_floor_and_still_passes_the_check():
+    # the torque method's 1.2 m jump: the engine's body takes off steeply and comes down on
+    # its back; its limbs' capsules meet the floor (body_contact, the default)
+    jump = jl.plan_jump(RIG2, (1.2, 0.0), method="torque", n_samples=64)
+    sim = simulate(jump)
+    assert sim.fell
+    assert _lowest_outside_the_feet(sim.motion) > -0.02     # on the floor, not through it
+    rep = jl.check_physics(sim.motion)
+    assert rep.ok, rep.summary()
+    # the reported ground force counts the limbs' contacts: it is M (c'' - g) of the frames
+    gap = np.abs(sim.grf - rep.force)[rep.loaded] / rep.weight
+    assert np.median(gap) < 0.01 and np.percentile(gap, 90) < 0.1
+    # without limb contacts the fallen body sinks through the floor, and the check sees
+    # its CoP where nothing supports it
+    sunk = simulate(jump, body_contact=False)
+    assert _lowest_outside_the_feet(sunk.motion) < -0.5
+    assert not jl.check_physics(sunk.motion).checks["cop_inside_support"]
+
+
 def test_bad_control_and_input():
     with pytest.raises(JumpLabError, match=r"control must be one of \('track', 'springs'\)"):
         simulate(JUMP2, control="pd")

@@ -24,12 +24,16 @@ and judges five checks (design notes, section 7):
 ``vertical_force_nonnegative``
     ``F_y ≥ −tol · M g`` on every frame: the ground can push, never pull.
 ``friction_within_cone``
-    ``|F_t| / F_y ≤ mu`` on the *loaded* frames (on the ground with ``F_y > tol · M g``; the
-    ratio is meaningless as the load vanishes).
+    ``|F_t| / F_y ≤ (1 + tol) mu`` on the *loaded* frames (on the ground with
+    ``F_y > tol · M g``; the ratio is meaningless as the load vanishes). The ``tol`` share is
+    for the frames' differences, which blur a slide's force over three frames: a body
+    sliding in an engine with ``mu = 0.8`` reads 0.80-0.81 from its frames.
 ``cop_inside_support``
     The CoP lies inside the support polygon of the feet's ground contacts
     (:func:`jumplab.balance.balance_margin`, within ``cop_tol`` = 0.05 m), on the loaded
-    frames.
+    frames. A body that has fallen also rests on its limbs: every joint or limb tip outside
+    the feet within :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with
+    no foot down the ground plane is at that lowest point (head first, it is the head).
 ``angular_momentum_constant_in_flight``
     On the *flight* frames (``motion.on_ground == False``, minus the ``boundary`` frames next
     to each contact change), ``|L − L_ref| ≤ tol · I_ref · sqrt(g / ℓ)`` with ``L_ref`` the
@@ -75,7 +79,7 @@ from ..errors import JumpLabError
 from . import momentum as _momentum
 
 __all__ = ["CHECKS", "CheckResult", "PhysicsReport", "check_physics", "DEFAULT_MU", "DEFAULT_TOL",
-           "DEFAULT_COP_TOL", "DEFAULT_BOUNDARY"]
+           "DEFAULT_COP_TOL", "DEFAULT_BOUNDARY", "BODY_SUPPORT_TOL"]
 
 #: Friction coefficient of a shoe sole on a dry floor (rubber on concrete or wood: 0.6-1.0).
 DEFAULT_MU = 0.8
@@ -87,6 +91,10 @@ DEFAULT_TOL = 0.05
 #: rig's heel and toe points), and at an impact the frames' CoP differs from the engine's by
 #: a few cm; the seed's kinematic push puts it 0.2-1 m outside.
 DEFAULT_COP_TOL = 0.05
+#: A joint or limb tip outside the feet this close (m) to the ground plane rests on it: a
+#: fallen body's knees, hands or head join the support (a limb's axis lies about its
+#: thickness above the floor; the engine's fall test uses the same height).
+BODY_SUPPORT_TOL = 0.05
 #: Frames skipped on each side of a contact change by the flight checks.
 DEFAULT_BOUNDARY = 2
 
@@ -351,6 +359,20 @@ def _result(name: str, values: np.ndarray, mask: np.ndarray, limit: float,
                        int(idx.size), failed)
 
 
+def _limb_points(motion: Any) -> np.ndarray:
+    """(n, k, dim): the joints and limb tips outside the feet (the subtrees of the legs'
+    ankles), the points a fallen body rests on."""
+    rig = motion.rig
+    feet = np.zeros(rig.n_joints, bool)
+    for leg in getattr(rig, "legs", ()):
+        feet |= rig.subtree(leg.ankle)
+    keep = ~feet
+    keep[0] = keep[0] and rig.n_joints > 1
+    pos = np.asarray(motion.positions, dtype=float)[:, keep]
+    tips = np.asarray(motion.tips, dtype=float)[:, keep]
+    return np.concatenate([pos, tips], axis=1)
+
+
 def _support_polygons(points: np.ndarray, mask: np.ndarray) -> np.ndarray:
     """:func:`jumplab.balance.support_polygon` of each frame's ground contacts, computed once
     per distinct set of contacts (planted feet repeat the same polygon frame after frame)."""
@@ -524,11 +546,22 @@ def check_physics(
             )
         ground[:] = com[:, 1] - ell
     else:
-        low = cp[..., 1].min(axis=1)
+        # a fallen body's limbs on the ground support it too: the ground is under the lowest
+        # of the feet's contacts and the limbs' points (head down, the feet are in the air)
+        limbs = _limb_points(motion)
+        low_feet = cp[..., 1].min(axis=1)
+        low_limbs = limbs[..., 1].min(axis=1) if limbs.shape[1] else np.full(n, np.inf)
+        low = np.minimum(low_feet, low_limbs)
         mask = cp[..., 1] <= low[:, None] + contact_tol
-        ground = np.sum(np.where(mask, cp[..., 1], 0.0), axis=1) / mask.sum(axis=1)
+        lmask = limbs[..., 1] <= low[:, None] + BODY_SUPPORT_TOL
+        on_feet = mask.any(axis=1)
+        ground = np.where(
+            on_feet, np.sum(np.where(mask, cp[..., 1], 0.0), axis=1) / np.maximum(
+                mask.sum(axis=1), 1), low)
         idx = np.flatnonzero(on_ground)
-        poly = _support_polygons(cp[idx], mask[idx]) if idx.size else None
+        sup = np.concatenate([cp, limbs], axis=1)
+        smask = np.concatenate([mask, lmask], axis=1)
+        poly = _support_polygons(sup[idx], smask[idx]) if idx.size else None
         if poly is not None:
             support[idx, 0] = poly[..., 0].min(axis=-1)
             support[idx, 1] = poly[..., 0].max(axis=-1)
@@ -575,7 +608,8 @@ def check_physics(
     results = {
         "vertical_force_nonnegative": _result(
             "vertical_force_nonnegative", force[:, 1] / weight, np.ones(n, bool), -tol, "low"),
-        "friction_within_cone": _result("friction_within_cone", ratio, loaded, mu, "high"),
+        "friction_within_cone": _result("friction_within_cone", ratio, loaded,
+                                        (1.0 + tol) * mu, "high"),
         "cop_inside_support": _result("cop_inside_support", -margin, loaded, cop_tol, "high"),
         "angular_momentum_constant_in_flight": _result(
             "angular_momentum_constant_in_flight", dev, flight, momentum_tol, "high"),

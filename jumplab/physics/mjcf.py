@@ -32,10 +32,11 @@ What the model keeps of the rig (design notes, section 7):
 - **Feet.** Each rig ground contact (``rig.contacts``: heel and toe tip in 2D, four corners per
   foot in 3D) is a sphere of radius ``contact_radius`` whose lowest point in the rest pose is
   the contact point (centre raised by the radius along the rest frame's up), so the ground
-  touches the character exactly where the rig says it stands. Only these collide with the
-  floor by default. Every limb also has a capsule from its joint to its children and tip;
-  with ``body_contact=True`` those collide with the floor too (never with each other), else
-  they are for drawing and the fall test in :mod:`jumplab.physics.simulation` uses heights.
+  touches the character exactly where the rig says it stands. The feet meet the
+  floor through these spheres alone. Every limb also has a capsule (radius 2 cm) from its joint to
+  its children and tip; with ``body_contact=True`` (the default) those collide with the floor
+  too (never with each other), so a body that falls lands on its knees, hands or head instead
+  of sinking through the floor; with ``body_contact=False`` they are only drawn.
   ``friction`` is the sliding friction coefficient of foot on floor (default
   :data:`DEFAULT_FRICTION`, rubber sole on a sports floor).
 - **Muscles.** Each seed muscle is a spatial tendon, a straight line between two sites:
@@ -168,7 +169,8 @@ class EngineOptions:
     contact_timeconst : float
         Time constant of the soft contact, s (>= 2 timestep).
     body_contact : bool
-        Let every limb's capsule collide with the floor (default only the feet do).
+        Let every limb's capsule collide with the floor (default True; False: only the feet
+        touch it, and a fallen body sinks through).
     pd_frequency : float
         ω of the PD actuators, rad/s.
     torque_scale : float
@@ -183,7 +185,7 @@ class EngineOptions:
     timestep: float = DEFAULT_TIMESTEP
     contact_radius: float = 0.01
     contact_timeconst: float = DEFAULT_CONTACT_TIMECONST
-    body_contact: bool = False
+    body_contact: bool = True
     pd_frequency: float = DEFAULT_PD_FREQUENCY
     torque_scale: float = 1.0
     damping: float = 0.0
@@ -309,6 +311,7 @@ class _Layout:
     actuator_names: tuple[str, ...]
     contact_site_names: tuple[str, ...]
     contact_sensor_names: tuple[str, ...]
+    body_contact_bodies: tuple[str, ...]  # bodies whose capsules meet the floor
 
 
 def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
@@ -382,6 +385,7 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
         contact_geoms.append(name)
         contact_sites.append(f"{name}:site")
 
+    limb_bodies: list[str] = []           # bodies whose capsules collide (body_contact)
     seg_type = 'contype="2" conaffinity="1"' if opt.body_contact else \
         'contype="0" conaffinity="0"'
     mass = rig.mass
@@ -478,6 +482,9 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
             # a foot touches the ground through its contact spheres only
             kind = 'contype="0" conaffinity="0"' if j.name in contact_geoms_by_body \
                 else seg_type
+            if opt.body_contact and j.name not in contact_geoms_by_body \
+                    and j.name not in limb_bodies:
+                limb_bodies.append(j.name)
             w(f'{ind}<geom name={quoteattr(gname)} type="capsule" size="0.02" '
               f'fromto="0 0 0 {_f(end)}" {kind} {sol} rgba="0.6 0.6 0.7 1"/>')
             first = first or gname
@@ -539,6 +546,15 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
           f'objname={quoteattr(sname)}/>')
         w(f'    <frameangvel name={quoteattr("angvel:" + sname)} objtype="body" '
           f'objname={quoteattr(body)}/>')
+    for body in limb_bodies:
+        bq = quoteattr(body)
+        w(f'    <contact name={quoteattr("bodygrf:" + body)} geom1="floor" body2={bq} num="1" '
+          'reduce="netforce" data="found force pos"/>')
+        w(f'    <framepos name={quoteattr("bodypos:" + body)} objtype="xbody" objname={bq}/>')
+        w(f'    <framelinvel name={quoteattr("bodylinvel:" + body)} objtype="xbody" '
+          f'objname={bq}/>')
+        w(f'    <frameangvel name={quoteattr("bodyangvel:" + body)} objtype="xbody" '
+          f'objname={bq}/>')
     w('  </sensor>')
     w('</mujoco>')
     return _Layout(
@@ -551,6 +567,7 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
         actuator_names=tuple(a for a, _, _ in actuators),
         contact_site_names=tuple(contact_sites),
         contact_sensor_names=tuple(sensors),
+        body_contact_bodies=tuple(limb_bodies),
     )
 
 
@@ -619,6 +636,13 @@ class EngineModel:
         Actuator torque bound, N m.
     sensor : dict
         Sensor name → slice into ``sensordata``.
+    contact_sensors, contact_sites : tuple of str
+        The floor-contact sensor and the site of each rig contact (the feet).
+    body_contacts : tuple of str
+        With ``body_contact``: the bodies whose limb capsules meet the floor; each has a
+        ``bodygrf:`` contact sensor (net force and point) and ``bodypos:``, ``bodylinvel:``,
+        ``bodyangvel:`` frame sensors, so the ground force and the contact work count a fallen
+        body's knees, hands and head as well as its feet.
     """
 
     rig: Any
@@ -641,6 +665,7 @@ class EngineModel:
     sensor: dict = field(default_factory=dict)
     contact_sensors: tuple = ()
     contact_sites: tuple = ()
+    body_contacts: tuple = ()
 
     @property
     def dim(self) -> int:
@@ -876,6 +901,7 @@ def build_model(rig: Rig, **options: Any) -> EngineModel:
         floor_geom=int(mujoco.mj_name2id(model, obj.mjOBJ_GEOM, "floor")),
         actuator=act, kp=kp, kv=kv, torque_limit=lim, sensor=sensor,
         contact_sensors=layout.contact_sensor_names, contact_sites=layout.contact_site_names,
+        body_contacts=layout.body_contact_bodies,
     )
 
 

@@ -24,17 +24,18 @@ Frames: the simulated :class:`~jumplab.motion.Motion` has the plan's frame rate 
 and the plan's clock (its first frame is the plan's first thrust frame), built with
 :meth:`Motion.from_angles <jumplab.motion.Motion.from_angles>`, so viewers, figures, BVH export
 and :func:`jumplab.check_physics` take it like any motion. Stages come from contact: THRUST
-while a foot touches before takeoff, IN_AIR from the first step without foot contact, LANDING
-from the first step touching again.
+while a foot touches before takeoff, IN_AIR from the first step touching nothing, LANDING
+from the first step touching again (feet or, coming down badly, any limb).
 
 Results and definitions (all SI, jumplab's y-up world):
 
-- ``grf`` (n_frames, dim): ground force on the feet, and ``cop`` (n_frames, dim): centre of
+- ``grf`` (n_frames, dim): ground force on the body (the feet, and a fallen body's limbs:
+  ``body_contact``, see :mod:`jumplab.physics.mjcf`), and ``cop`` (n_frames, dim): centre of
   pressure on the floor, each frame's value the engine's per-step values averaged with the
   weights of a central second difference over the neighbouring frames (so ``grf`` matches
   ``M (c'' - g)`` of the frames); ``cop`` is NaN on frames with no load (as in
   :func:`jumplab.check_physics`).
-- ``takeoff_time``, ``takeoff_velocity``: first engine step with no foot contact after the
+- ``takeoff_time``, ``takeoff_velocity``: first engine step with no floor contact after the
   start (of a flight of at least :data:`MIN_FLIGHT`: shorter ones are feet skipping during the
   push), CoM velocity there. ``touchdown_time``, ``touchdown`` (the mean of the ground points
   first touched), ``landing``: support-polygon centroid of all the rig's contacts at touchdown,
@@ -49,7 +50,7 @@ Results and definitions (all SI, jumplab's y-up world):
 - ``energy``: an :class:`EnergyLedger` over the engine steps. The kinetic energy's change
   equals the work of the springs (minus the change of their elastic energy), of gravity (minus
   the change of M g y_com), of the actuators (∫ τ q̇ dt), of the contacts (∫ F · v at each
-  contact point), of the joint limits and of joint damping; what is left, ``residual``, is the
+  contact point, limbs included), of the joint limits and of joint damping; what is left, ``residual``, is the
   engine's integration error (semi-implicit Euler, 1 ms).
 
 An engine failure (a state that is not finite, a diverged acceleration, MuJoCo's automatic
@@ -262,6 +263,9 @@ def _layout(em) -> dict:
     contacts = list(em.contact_sensors)
     sites = list(em.contact_sites)
     grf = np.array([[s[c].start + 1 + k for k in range(3)] for c in contacts], int)
+    bodies = list(em.body_contacts)
+    bgrf = np.array([[s[f"bodygrf:{b}"].start + 1 + k for k in range(3)] for b in bodies],
+                    int).reshape(len(bodies), 3)
     return {
         "ek": s["energy:kinetic"].start,
         "ep": s["energy:potential"].start,
@@ -280,7 +284,20 @@ def _layout(em) -> dict:
                           for x in sites], int),
         "sang": np.array([np.arange(s[f"angvel:{x}"].start, s[f"angvel:{x}"].stop)
                           for x in sites], int),
+        # limb capsules on the floor (body_contact): net force and point per body
+        "bfound": np.array([s[f"bodygrf:{b}"].start for b in bodies], int),
+        "bforce": bgrf,
+        "bcpos": bgrf + 3,
+        "bpos": _rows(s, "bodypos:", bodies),
+        "bvel": _rows(s, "bodylinvel:", bodies),
+        "bang": _rows(s, "bodyangvel:", bodies),
     }
+
+
+def _rows(s: dict, prefix: str, names) -> np.ndarray:
+    """(len(names), 3) sensor addresses of a 3-vector sensor per name."""
+    return np.array([np.arange(s[prefix + x].start, s[prefix + x].stop) for x in names],
+                    int).reshape(len(names), 3)
 
 
 @functools.lru_cache(maxsize=32)
@@ -582,10 +599,14 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
     force_w = sens[:, lay["force"].ravel()].reshape(n_steps, -1, 3)     # MuJoCo world
     force_w = np.where(found[..., None], force_w, 0.0)
     cpos_w = sens[:, lay["cpos"].ravel()].reshape(n_steps, -1, 3)
-    step_force = em.from_world(force_w.sum(1))                           # (N, dim)
-    fy = em.from_world(force_w)[..., 1]                                  # (N, c)
+    # a fallen body's limbs on the floor (body_contact) load the ground too
+    b_force_w, b_cpos_w, b_found = _body_contacts(sens, lay)
+    all_force_w = np.concatenate([force_w, b_force_w], 1)
+    step_force = em.from_world(all_force_w.sum(1))                       # (N, dim)
+    fy = em.from_world(all_force_w)[..., 1]                              # (N, c + b)
     cpos = em.from_world(cpos_w)
-    touching = found.any(1)
+    all_cpos = np.concatenate([cpos, em.from_world(b_cpos_w)], 1)
+    touching = found.any(1) | b_found.any(1)          # feet, or a fallen body's limbs
     if n_steps > 1:
         # the first row holds the sensors before the engine has looked for contacts; the run
         # starts with the feet planted, so it touches as the next step does
@@ -621,7 +642,7 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
     # ground force and centre of pressure per frame (triangular window over +-1 frame)
     cols, wts = _window(n_steps, frame_step, per_frame)
     grf = np.tensordot(step_force[cols], wts, axes=([1], [0]))
-    moment = np.tensordot(np.einsum("nc,ncd->nd", fy, cpos)[cols], wts, axes=([1], [0]))
+    moment = np.tensordot(np.einsum("nc,ncd->nd", fy, all_cpos)[cols], wts, axes=([1], [0]))
     load = fy.sum(1)[cols] @ wts
     cop = np.full((n_frames, rig.dim), np.nan)
     loaded = load > 1e-6 * weight
@@ -635,8 +656,8 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
         v_off = com_v[takeoff].copy()
     if touchdown is not None:
         t_td = float(step_t[touchdown])
-        first = found[touchdown]
-        p_td = cpos[touchdown][first].mean(0)
+        first = np.concatenate([found[touchdown], b_found[touchdown]])
+        p_td = all_cpos[touchdown][first].mean(0)
         p_td[1] = 0.0
         s_land = touchdown
     else:
@@ -668,6 +689,17 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
         fell_time=fell_time, peak_grf_bw=peak_bw, energy=energy, engine=em,
         n_steps=n_steps, timestep=dt, step_grf=step_force,
     )
+
+
+def _body_contacts(sens: np.ndarray, lay: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per step, the floor's net force on each limb body and its point (MuJoCo world), and
+    whether the body touches: (N, b, 3), (N, b, 3), (N, b); b = 0 without body_contact."""
+    n = sens.shape[0]
+    found = sens[:, lay["bfound"]] > 0
+    f = sens[:, lay["bforce"].ravel()].reshape(n, -1, 3)
+    f = np.where(found[..., None], f, 0.0)
+    p = sens[:, lay["bcpos"].ravel()].reshape(n, -1, 3)
+    return f, np.where(found[..., None], p, 0.0), found
 
 
 def _ledger(em, sens: np.ndarray, lay: dict, dt: float, angles: np.ndarray) -> EnergyLedger:
@@ -703,6 +735,16 @@ def _ledger(em, sens: np.ndarray, lay: dict, dt: float, angles: np.ndarray) -> E
     vc = sv + np.cross(sw, arm)
     vc_next = sv[1:] + np.cross(sw[1:], arm[:-1])          # same material point, next step
     con_w = float(dt * np.sum(f[:-1] * 0.5 * (vc[:-1] + vc_next)))
+    # limbs on the floor: the same at each body's net contact point
+    bf, bcp, bfound = _body_contacts(sens, lay)
+    if bf.shape[1]:
+        bp = sens[:, lay["bpos"].ravel()].reshape(n, -1, 3)
+        bv = sens[:, lay["bvel"].ravel()].reshape(n, -1, 3)
+        bw = sens[:, lay["bang"].ravel()].reshape(n, -1, 3)
+        barm = np.where(bfound[..., None], bcp - bp, 0.0)
+        bvc = bv + np.cross(bw, barm)
+        bvc_next = bv[1:] + np.cross(bw[1:], barm[:-1])
+        con_w += float(dt * np.sum(bf[:-1] * 0.5 * (bvc[:-1] + bvc_next)))
     # implicitfast integrates the velocity derivative D of the actuator and damping forces
     # implicitly: (M + h D) dv = h f, i.e. the force applied over a step is f - D dv (D = kv
     # for an actuator inside its force range, 0 when it saturates)

@@ -50,8 +50,8 @@ Results and definitions (all SI, jumplab's y-up world):
 - ``energy``: an :class:`EnergyLedger` over the engine steps. The kinetic energy's change
   equals the work of the springs (minus the change of their elastic energy), of gravity (minus
   the change of M g y_com), of the actuators (∫ τ q̇ dt), of the contacts (∫ F · v at each
-  contact point, limbs included), of the joint limits and of joint damping; what is left, ``residual``, is the
-  engine's integration error (semi-implicit Euler, 1 ms).
+  contact point, limbs included), of the joint limits and of joint damping; what is left,
+  ``residual``, is the engine's integration error (semi-implicit Euler, 1 ms).
 
 An engine failure (a state that is not finite, a diverged acceleration, MuJoCo's automatic
 reset) raises :class:`~jumplab.errors.JumpLabError` naming the time and the body, never NaN

@@ -32,9 +32,9 @@ What the model keeps of the rig (design notes, section 7):
 - **Feet.** Each rig ground contact (``rig.contacts``: heel and toe tip in 2D, four corners per
   foot in 3D) is a sphere of radius ``contact_radius`` whose lowest point in the rest pose is
   the contact point (centre raised by the radius along the rest frame's up), so the ground
-  touches the character exactly where the rig says it stands. The feet meet the
-  floor through these spheres alone. Every limb also has a capsule (radius 2 cm) from its joint to
-  its children and tip; with ``body_contact=True`` (the default) those collide with the floor
+  touches the character exactly where the rig says it stands. The feet meet the floor
+  through these spheres alone. Every limb also has a capsule (radius 2 cm) from its joint
+  to its children and tip; with ``body_contact=True`` (the default) those collide with the floor
   too (never with each other), so a body that falls lands on its knees, hands or head instead
   of sinking through the floor; with ``body_contact=False`` they are only drawn.
   ``friction`` is the sliding friction coefficient of foot on floor (default

@@ -116,3 +116,15 @@ def test_bad_input(rig, kwargs, match):
 def test_3d_is_refused_clearly():
     with pytest.raises(jl.JumpLabError, match="2D"):
         ep.plan_physics(jl.humanoid_3d(), (0.5, 0.0, 0.0))
+
+
+def test_summary_and_the_landing_peak_force(jump):
+    # the landing's peak force is the official run's, after touchdown, in body weights
+    sim = jump.options["simulation"]
+    td = int(round(jump.t_touchdown / sim.timestep))
+    weight = jump.motion.rig.mass * 9.81
+    assert jump.landed.peak_force == pytest.approx(sim.step_grf[td:, 1].max() / weight,
+                                                   rel=0.05)
+    assert jump.landed.peak_force > 1.0
+    text = jump.summary()
+    assert "physics" in text and "body weights" in text and "nan" not in text

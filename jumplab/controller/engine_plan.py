@@ -193,6 +193,8 @@ class EngineLanding:
     balanced : bool
     fell : bool
     candidates : int
+    peak_force : float
+        Largest vertical ground force after touchdown in the jump's run, body weights.
     """
 
     depth: float
@@ -201,10 +203,7 @@ class EngineLanding:
     balanced: bool
     fell: bool
     candidates: int
-
-    @property
-    def peak_force(self) -> float:
-        return float("nan")
+    peak_force: float = float("nan")
 
 
 def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g,
@@ -850,7 +849,10 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         runs=runs, residual=aim_r.residual, corrections=corrections,
         pelvis0=win.pelvis.copy(), lean=float(win.lean))
     flight = EngineFlight(float(t_air_sim), landing.copy(), predicted)
-    landed = dataclasses.replace(landed, balanced=bool(sim.balanced), fell=bool(sim.fell))
+    after_td = sim.step_grf[int(round(float(times[k_td]) / dt)):, 1]
+    landed = dataclasses.replace(
+        landed, balanced=bool(sim.balanced), fell=bool(sim.fell),
+        peak_force=float(after_td.max() / (rig.mass * g)) if after_td.size else float("nan"))
     i_w = min(int(round(tw * fps)), motion.n_frames - 1)
     q_w = motion.angles[i_w]
     stored = float(mus.total_energy(rig, q_w))

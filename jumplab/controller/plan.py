@@ -148,8 +148,10 @@ class Jump:
             ("elastic energy", f"{self.budget.elastic:.1f} J"),
             ("kinetic / +potential", f"{self.budget.kinetic:.1f} J / "
                                      f"{self.budget.required_full:.1f} J"),
-            ("angular momentum takeoff / air", f"{f(self.flight.takeoff_momentum)} / "
-                                               f"{f(self.flight.angular_momentum)} kg m²/s"),
+            ("angular momentum takeoff / air", (
+                f"{f(self.flight.takeoff_momentum)} / {f(self.flight.angular_momentum)} kg m²/s"
+                if hasattr(self.flight, "takeoff_momentum") else
+                "the engine's (jl.check_physics(jump.motion).angular_momentum)")),
             ("landing crouch depth", f"{self.landed.depth:.3f} m"),
             ("landing peak force", f"{self.landed.peak_force:.2f} body weights"),
             ("balanced at the end", str(self.balanced)),

@@ -15,8 +15,9 @@ each jump planned and then simulated with both controls (``track``: PD on the pl
 ``springs``: the springs alone). Columns: the planned and simulated takeoff speed and the
 simulated takeoff direction (degrees above the horizontal), the share of jumps that left the
 ground, the landing error of the plan and of the simulation (the support centroid at touchdown
-against the target), the peak vertical ground force in body weights, how often the character
-fell, and the energy ledger's median residual.
+against the target), the peak vertical ground force in body weights (of any engine step,
+impact spikes included, and of the frames: ``Simulation.peak_grf_frames_bw``), how often the
+character fell, and the energy ledger's median residual.
 """
 
 from __future__ import annotations
@@ -116,7 +117,8 @@ def replay_rows(n_target: int, n_samples: int) -> list[list[object]]:
                 except jl.JumpLabError:
                     continue
             for control in ("track", "springs"):
-                plan_v, sim_v, angle, plan_err, sim_err, peak, fell, res = ([] for _ in range(8))
+                plan_v, sim_v, angle, plan_err, sim_err, peak, fell, res, fpeak = (
+                    [] for _ in range(9))
                 failed = 0
                 for jump in jumps:
                     try:
@@ -134,6 +136,7 @@ def replay_rows(n_target: int, n_samples: int) -> list[list[object]]:
                     if sim.touchdown_time is not None:
                         sim_err.append(sim.landing_error)
                     peak.append(sim.peak_grf_bw)
+                    fpeak.append(sim.peak_grf_frames_bw)
                     fell.append(sim.fell)
                     res.append(sim.energy.relative_residual)
                 k = len(peak)
@@ -144,7 +147,7 @@ def replay_rows(n_target: int, n_samples: int) -> list[list[object]]:
                 rows.append([
                     f"{dim}D", method, control, f"{k}/{len(targets)}", med(plan_v), med(sim_v),
                     med(angle), f"{len(sim_v) / max(k, 1):.0%}", med(plan_err), med(sim_err),
-                    med(peak), f"{np.max(peak):.1f}" if peak else "-",
+                    med(peak), f"{np.max(peak):.1f}" if peak else "-", med(fpeak),
                     f"{np.mean(fell):.0%}" if fell else "-",
                     f"{np.median(res):.1%}" if res else "-", failed,
                 ])
@@ -159,7 +162,8 @@ def run(quick: bool) -> str:
                      speed_rows(3 if quick else 15))
     b = format_table(["dim", "method", "control", "simulated", "plan |v0| m/s",
                       "sim |v0| m/s", "sim angle deg", "took off", "plan landing err m",
-                      "sim landing err m", "peak GRF bw (median)", "peak GRF bw (max)", "fell",
+                      "sim landing err m", "peak GRF bw (median)", "peak GRF bw (max)",
+                      "frames' peak GRF bw (median)", "fell",
                       "ledger residual", "engine errors"], replay_rows(n_target, n_samples))
     return (a + "\n\nthe seed's jumps replayed in the engine (medians over the targets; "
             f"windup samples {n_samples})\n\n" + b)

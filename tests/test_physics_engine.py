@@ -349,3 +349,15 @@ def test_engine_modules_import_without_mujoco():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=120)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_step_peak_force_is_the_contacts_spike_the_frames_peak_is_not():
+    jump = jl.plan_jump(RIG2, (1.0, 0.0), method="energy", n_samples=64)
+    stiff, soft = (simulate(jump, contact_timeconst=c) for c in (0.005, 0.02))
+    # the one-step impact spike scales with the contact's stiffness ...
+    assert stiff.peak_grf_bw > 2.0 * soft.peak_grf_bw
+    # ... the force over a frame much less, and it never exceeds the step peak
+    assert stiff.peak_grf_frames_bw < 1.3 * soft.peak_grf_frames_bw
+    for s in (stiff, soft):
+        assert 1.0 < s.peak_grf_frames_bw <= s.peak_grf_bw
+        assert s.peak_grf_frames_bw == pytest.approx(s.grf[:, 1].max() / (RIG2.mass * 9.81))

@@ -47,6 +47,11 @@ Results and definitions (all SI, jumplab's y-up world):
   standing height, on any frame. ``balanced``: at the end, not fallen, the CoM's ground
   projection inside the support polygon of the contacts touching.
 - ``peak_grf_bw``: the largest vertical ground force of any engine step, in body weights.
+  At an impact (a heel striking the floor, a body falling) this is a spike one or two steps
+  wide whose height is set by the contact's stiffness (``contact_timeconst``: a 1 m energy
+  jump's peak reads 64, 38 and 21 body weights at 5, 10 and 20 ms, its frames' peak 10-12);
+  :attr:`Simulation.peak_grf_frames_bw` is the peak of ``grf``, the force averaged over
+  about a frame (what a force plate sampled at the frame rate would read).
 - ``energy``: an :class:`EnergyLedger` over the engine steps. The kinetic energy's change
   equals the work of the springs (minus the change of their elastic energy), of gravity (minus
   the change of M g y_com), of the actuators (∫ τ q̇ dt), of the contacts (∫ F · v at each
@@ -184,7 +189,7 @@ class Simulation:
     fell_time : float or None
         First frame time the body was down.
     peak_grf_bw : float
-        Largest vertical ground force of any step, body weights.
+        Largest vertical ground force of any step, body weights (impact spikes included).
     energy : EnergyLedger
     engine : EngineModel
     n_steps : int
@@ -221,6 +226,13 @@ class Simulation:
             return None
         return float(np.linalg.norm(self.takeoff_velocity))
 
+    @property
+    def peak_grf_frames_bw(self) -> float:
+        """Largest vertical ground force of the frames (``grf``, the engine's steps averaged
+        over about a frame), body weights: the peak without the one-step impact spikes."""
+        weight = self.motion.rig.mass * self.engine.options.g
+        return float(np.max(self.grf[:, 1]) / weight) if self.grf.size else 0.0
+
     def summary(self) -> str:
         """Plan against simulation, as text."""
         def f(v):
@@ -239,7 +251,8 @@ class Simulation:
             ("landing error", f"{self.landing_error:.3f} m"),
             ("takeoff / touchdown time", f"{f(self.takeoff_time)} / "
                                          f"{f(self.touchdown_time)} s"),
-            ("peak ground force", f"{self.peak_grf_bw:.2f} body weights"),
+            ("peak ground force step / frames", f"{self.peak_grf_bw:.2f} / "
+                                               f"{self.peak_grf_frames_bw:.2f} body weights"),
             ("fell / balanced", f"{self.fell} / {self.balanced}"),
             ("energy residual", f"{self.energy.residual:.3f} J "
                                 f"({self.energy.relative_residual:.2%})"),

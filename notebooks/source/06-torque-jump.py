@@ -467,16 +467,23 @@ rows = ["| | plan | engine |", "|---|---|---|",
 display(Markdown("\n".join(rows)))
 fig, ax = plt.subplots(figsize=(7, 2.8))
 ax.plot(m.times, fy / W, "k.-", lw=1, label="plan: M(c'' - g), frames")
-ax.plot(sim.motion.times, sim.grf[:, 1] / W, ".-", color="C3", lw=1, label="engine: ground force")
+step_t = sim.motion.times[0] + sim.timestep * np.arange(sim.n_steps)
+ax.plot(step_t, sim.step_grf[:, 1] / W, "-", color="C3", lw=0.8, alpha=0.6,
+        label="engine: ground force, every step")
+ax.plot(sim.motion.times, sim.grf[:, 1] / W, ".", color="C3", label="engine: frames")
 ax.axvline(jump.t_takeoff, color="k", ls=":", lw=1)
 ax.axvline(sim.takeoff_time, color="C3", ls=":", lw=1)
 ax.set_xlim(m.times[thrust[0]] - 0.05, jump.t_takeoff + 0.1)
+in_push = step_t <= sim.takeoff_time
+ax.set_ylim(-1, 1.1 * sim.step_grf[in_push, 1].max() / W)
 ax.set_xlabel("time (s); dotted: takeoff")
 ax.set_ylabel("F_y / body weight")
 ax.legend(fontsize=7)
 plt.show()
 k_peak = int(np.argmax(sim.step_grf[:, 1]))
 t_peak = sim.motion.times[0] + k_peak * sim.timestep
+print(f"engine, push peak per engine step: {sim.step_grf[in_push, 1].max() / W:.0f} body weights "
+      "(the frames average each step with its neighbours)")
 print(f"the whole run's peak (Simulation.peak_grf_bw): {sim.peak_grf_bw:.0f} body weights at "
       f"t = {t_peak:.3f} s; touchdown at {sim.touchdown_time:.3f} s")
 assert push_sim < 0.75 * jump.t_thrust and peak_sim > 2 * peak_plan, (

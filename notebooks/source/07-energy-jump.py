@@ -22,6 +22,8 @@
 #
 # - derive the energy method's budget: elastic energy into kinetic and potential energy
 # - plan an energy-based jump and read its windup, thrust and budget
+# - switch the thrust's Newton corrections off and see the seed's single pass land short, by the same distance every time
+# - run the plan in the physics engine and find what the ground will not give it
 # - compare the seed's budget (kinetic only) with the fuller one, and what the gap costs
 # - calibrate the stiffness and compare the character's leg stiffness with people's
 #
@@ -169,7 +171,7 @@ result
 # The energy method samples crouches for one that stores at least the needed energy,
 # then extends the legs in the desired direction, accelerating the pelvis to the target
 # velocity at full extension. It runs the rig's own springs, the ones
-# `jumplab.rigs.DEFAULT_STIFFNESS` calibrates on this very budget (section 4).
+# `jumplab.rigs.DEFAULT_STIFFNESS` calibrates on this very budget (section 5).
 
 # %%
 rig = jl.humanoid_2d()
@@ -209,7 +211,111 @@ assert w.elastic_energy >= w.required * (1 - 1e-6), (
 # 05 draws the cloud in detail.
 
 # %% [markdown]
-# ## 3. The seed's budget against the fuller one
+# ## 3. The single pass, and the plan in the engine
+#
+# The jump above lands within micrometres because its thrust is corrected by Newton steps
+# until the flight reaches the target (notebook 06). The seed's energy thrust is one
+# open-loop pass: accelerate the pelvis along the planned direction until it moves at the
+# planned takeoff speed, and fly. `thrust_corrections=0` plans exactly that, over a few
+# sample counts and seeds:
+
+# %%
+x_t = 1.0
+single_dx = np.array([[jl.plan_jump(rig, (x_t, 0.0), method="energy", n_samples=n, seed=s,
+                                    thrust_corrections=0).landing[0] - x_t
+                       for s in range(4)] for n in (16, 64, 256)])
+print("single pass, landing x - target x (cm), rows 16, 64, 256 samples, columns seeds 0-3:")
+print(np.round(100 * single_dx, 1))
+single = jl.plan_jump(rig, (x_t, 0.0), method="energy", n_samples=n_samples, thrust_corrections=0)
+for name, j in (("single pass", single), ("corrected", jump)):
+    v, d = j.takeoff_velocity, j.thrust.direction
+    print(f"{name}: pelvis along a line {np.degrees(np.arctan2(d[1], d[0])):.0f}° up at "
+          f"{j.thrust.takeoff_speed:.2f} m/s; the CoM leaves at {np.linalg.norm(v):.2f} m/s, "
+          f"{np.degrees(np.arctan2(v[1], v[0])):.0f}° up")
+v0 = jump.planned_velocity
+print(f"planned: {np.linalg.norm(v0):.2f} m/s, {np.degrees(np.arctan2(v0[1], v0[0])):.0f}° up")
+ratio = np.linalg.norm(single.takeoff_velocity) / single.thrust.takeoff_speed
+assert np.all(single_dx < -0.1) and np.ptp(single_dx) < 0.01, (
+    "every single pass should land more than 10 cm short, all within a centimetre of each other")
+assert np.isclose(single.thrust.takeoff_speed, np.linalg.norm(v0)) and 0.65 < ratio < 0.85, (
+    "the single pass should move the pelvis at the planned speed, the CoM about ¾ as fast")
+angle = {k: np.arctan2(j.takeoff_velocity[1], j.takeoff_velocity[0])
+         for k, j in (("single", single), ("corrected", jump))}
+assert angle["single"] > angle["corrected"] > np.arctan2(v0[1], v0[0]), (
+    "the single pass's CoM should leave steeper than the corrected one's, both above the plan")
+assert jump.thrust.takeoff_speed > 1.1 * np.linalg.norm(v0), (
+    "the corrected thrust should push the pelvis faster than the planned speed")
+
+# %% [markdown]
+# Unlike the torque method's scatter (notebook 06), the energy method's single pass is a
+# bias: it lands short by the same distance for every seed and sample count (printed).
+# The pelvis does reach the planned speed, but at extension the CoM moves only about
+# three quarters as fast as the pelvis, and steeper (printed): the legs' and trunk's
+# mass does not move along the pelvis's line. The corrections push the pelvis faster
+# (printed), until the CoM has the velocity the target needs from where it takes off. The
+# windup samples change almost nothing here (a few millimetres), since the energy method
+# searches the crouch's depth for its stored energy.
+#
+# Now the same corrected plan in the engine (`jl.simulate`: the windup pose at rest, PD
+# actuators tracking the planned joint angles, the rig's own springs, gravity and the
+# ground; notebooks 09 and 12 replay plans the same way):
+
+# %%
+sim = jl.simulate(jump)
+report = jl.check_physics(jump.motion)
+W = report.weight
+push = jump.motion.stage_frames(jl.Stage.THRUST)
+sim_push = sim.motion.stage_frames(jl.Stage.THRUST)
+assert sim.takeoff_time is not None, "the simulated energy jump should leave the ground"
+f_plan, f_sim = report.force[push], sim.grf[sim_push]
+rows = ["| | plan | engine |", "|---|---|---|",
+        f"| takeoff velocity (m/s) | {np.round(jump.takeoff_velocity, 2)} | "
+        f"{np.round(sim.takeoff_velocity, 2)} |",
+        f"| push duration (s) | {jump.t_thrust:.3f} | "
+        f"{sim.takeoff_time - sim.motion.times[0]:.3f} |",
+        f"| peak vertical ground force in the push (body weights) | "
+        f"{f_plan[:, 1].max() / W:.1f} | {f_sim[:, 1].max() / W:.1f} |",
+        f"| mean horizontal / vertical ground force in the push | "
+        f"{np.mean(f_plan[:, 0]) / np.mean(f_plan[:, 1]):.2f} | "
+        f"{np.mean(f_sim[:, 0]) / np.mean(f_sim[:, 1]):.2f} |",
+        f"| centre of pressure in the push, x (m) | {np.nanmin(report.cop[push, 0]):.2f} to "
+        f"{np.nanmax(report.cop[push, 0]):.2f} | {np.nanmin(sim.cop[sim_push, 0]):.2f} to "
+        f"{np.nanmax(sim.cop[sim_push, 0]):.2f} |",
+        f"| landing error (m) | {jump.landing_error:.1e} | {sim.landing_error:.2f} |",
+        f"| fell | no | {'yes' if sim.fell else 'no'} |"]
+display(Markdown("\n".join(rows)))
+feet_x = jump.motion.contact_points[push[0]][:, 0]
+print(f"the feet touch the ground from x = {feet_x.min():.2f} to {feet_x.max():.2f} m")
+dv = sim.takeoff_velocity - jump.takeoff_velocity
+assert abs(dv[1]) < 0.15 * jump.takeoff_velocity[1] and sim.takeoff_velocity[0] < (
+    0.6 * jump.takeoff_velocity[0]), (
+    "the engine should give the planned vertical speed within 15 %, and under 60 % of the "
+    "forward speed")
+assert np.nanmin(report.cop[push, 0]) < feet_x.min() - 0.1 and np.nanmin(
+    sim.cop[sim_push, 0]) > feet_x.min() - 0.02, (
+    "the plan's push should ask for a centre of pressure over 10 cm behind the heels; the "
+    "engine's stays under the feet")
+assert np.mean(f_sim[:, 0]) < 0.5 * np.mean(f_plan[:, 0]), (
+    "the engine's ground should give under half the plan's forward force")
+assert sim.landing_error > 0.2, "simulated, the jump should land more than 20 cm off"
+peaks = np.array([f_plan[:, 1].max(), f_sim[:, 1].max()]) / W
+push_s = sim.takeoff_time - sim.motion.times[0]
+assert np.all((peaks > 1.5) & (peaks < 5)) and abs(push_s / jump.t_thrust - 1) < 0.2, (
+    "plan and engine should peak at 1.5-5 body weights, and push for about as long")
+
+# %% [markdown]
+# Upward the engine does what the plan says: the push lasts about as long, peaks at a
+# ground force of a few body weights, near people's 2-3 for a standing jump (Linthorne
+# 2001, *Am. J. Phys.* 69, 1198), and gives about the planned vertical speed. Forward it
+# does not. To accelerate the CoM forward that hard while the body does not tip, the
+# plan's push needs a centre of pressure far behind the heels (printed); a ground that
+# pushes only under the feet keeps it at the heel, and gives only a fraction of the
+# plan's forward force. So the body leaves with a fraction of the forward speed and lands
+# far short of the target. Notebook 09 checks the plan's frames this way
+# (`jl.check_physics`), and notebook 08 compares both methods in the engine.
+
+# %% [markdown]
+# ## 4. The seed's budget against the fuller one
 #
 # With `energy_budget="kinetic"` (the seed) the crouch only has to store the kinetic
 # energy; with `"full"` it must also pay for the CoM's rise during the push. The
@@ -304,7 +410,7 @@ budget.set(x=0.5, budget="kinetic")
 # provide it, and on these springs it can do so only for the shorter jumps printed
 # above.
 #
-# ## 4. Calibrating the stiffness, and the character against people
+# ## 5. Calibrating the stiffness, and the character against people
 #
 # `jl.calibrate_stiffness` scales every muscle's k until the greatest takeoff speed sits
 # in the seed's range (3.13-3.84 m/s, notebook 02). The default rig's springs *are*
@@ -414,6 +520,8 @@ result
 # ## Summary
 #
 # - The energy method compares stored elastic energy Σ ½kΔ² with the takeoff's needs.
+# - Its single pass (`thrust_corrections=0`) is biased, not scattered: the pelvis reaches the planned speed, the CoM only about three quarters of it, and every seed lands short by the same distance. The thrust's Newton corrections push the pelvis faster until it lands.
+# - In the engine the push gives the planned vertical speed at people's ground forces, but not the forward speed: the plan asks for a centre of pressure behind the heels, and the body lands far short.
 # - The seed's budget counts only ½Mv² and lets the CoM rise for free; the fuller one adds MgΔh, needs a deeper crouch and closes (stored ≈ kinetic + potential + left at takeoff), but on springs calibrated on the seed's budget it reaches less far.
 # - You derived the budget in sympy and solved it for the takeoff speed; it is the package's `eq.required_elastic_energy`.
 # - Calibration scales k to the seed's speed range: the character then jumps higher than most people vertically (0.62 m) and far shorter in length (1.24 m). Its leg softens as it bends, from about 10 kN/m (inside people's 7-16 kN/m) to about 4 kN/m, unlike a person's near-linear leg.

@@ -20,9 +20,10 @@
 #
 # **In this notebook you will**
 #
-# - plan the same targets with both methods and compare landing error, compute time, windup depth and energy used
+# - plan the same targets with both methods and compare what really differs: the landing error of the seed's single pass and in the engine, the peak ground force, the push duration and the crouch depth
+# - measure the share of the springs' work that reaches the body, in the plan and in the engine
 # - measure how sensitive each method is to the stiffness k and the windup time
-# - map the landing error over a grid of targets
+# - map the single pass's and the engine's landing error over a grid of targets
 # - drive one target with sliders and see both jumps at once
 #
 # Sliders update their plots when released. Exercises end with a self-check: replace the `...` with your answer and run the cell.
@@ -45,48 +46,124 @@ from jumplab.widgets.derivation import derivation, equation_table
 
 # %% [markdown]
 # ## 1. The same targets, both methods
+#
+# Both methods correct their thrust by Newton steps until the plan lands on the target
+# (notebook 06), so the plan's own landing error is the solve's tolerance, below a
+# micrometre for either. What differs between them shows elsewhere, and the table
+# measures it for each target and method:
+#
+# - **single pass**: the landing error with the thrust's corrections switched off
+#   (`thrust_corrections=0`), the seed's open loop;
+# - **engine**: the landing error when the plan is simulated (`jl.simulate`: PD tracking
+#   of the planned angles, the method's springs, gravity and the ground; `fell` if a body
+#   part other than the feet reached the ground);
+# - **peak force**: the largest vertical ground force of the push, in body weights: the
+#   plan's from its frames, $M(\ddot c - g)$ (`jl.check_physics(jump.motion).force`), the
+#   engine's from its contacts (`Simulation.grf`);
+# - **push**: the push's duration, the plan's `jump.t_thrust` and the engine's time from
+#   the windup pose to the first step without foot contact;
+# - **crouch**: how far the CoM drops in the windup.
 
 # %%
 import time
 
-from jumplab.widgets.compare import windup_depth
-
 rig = jl.humanoid_2d()
 n_samples = 256
+
+
+def measure(target, method, **opts):
+    """The jump, its single pass and its simulation, with the quantities of the table."""
+    t0 = time.perf_counter()
+    j = jl.plan_jump(rig, target, method=method, n_samples=n_samples, **opts)
+    plan_time = time.perf_counter() - t0
+    single = jl.plan_jump(rig, target, method=method, n_samples=n_samples,
+                          thrust_corrections=0, **opts)
+    sim = jl.simulate(j)
+    report = jl.check_physics(j.motion)
+    push = j.motion.stage_frames(jl.Stage.THRUST)
+    sim_push = sim.motion.stage_frames(jl.Stage.THRUST)
+    took_off = sim.takeoff_time is not None
+    return {"jump": j, "single_jump": single, "sim": sim, "plan_time": plan_time,
+            "planned": j.landing_error, "single": single.landing_error,
+            "engine": sim.landing_error, "fell": sim.fell,
+            "force_plan": report.force[push, 1].max() / report.weight,
+            "force_sim": sim.grf[sim_push, 1].max() / report.weight,
+            "push_plan": j.t_thrust,
+            "push_sim": sim.takeoff_time - sim.motion.times[0] if took_off else np.nan,
+            "crouch": j.motion.com[0, 1] - j.motion.com[push[0], 1]}
+
+
 targets = [(0.4, 0.0), (0.8, 0.0), (0.6, 0.2), (0.8, -0.2)]
-rows = ["| target | method | landing error (mm) | plan time (s) | windup depth (cm) "
-        "| elastic (J) |",
-        "|---|---|---|---|---|---|"]
+rows = ["| target | method | landing error: plan (mm) | single pass (cm) | engine (cm) | fell "
+        "| peak force: plan / engine (body weights) | push: plan / engine (s) | crouch (cm) "
+        "| plan time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|"]
 results = {}
 for t in targets:
     for method in ("torque", "energy"):
-        t0 = time.perf_counter()
-        j = jl.plan_jump(rig, t, method=method, n_samples=n_samples)
-        dt = time.perf_counter() - t0
-        results[t, method] = (j, dt)
-        rows.append(f"| {t} | {method} | {1000 * j.landing_error:.2f} | {dt:.3f} | "
-                    f"{100 * windup_depth(j.motion):.1f} | {j.budget.elastic:.0f} |")
+        r = results[t, method] = measure(t, method)
+        rows.append(f"| {t} | {method} | {1000 * r['planned']:.1e} | {100 * r['single']:.1f} | "
+                    f"{100 * r['engine']:.0f} | {'yes' if r['fell'] else 'no'} | "
+                    f"{r['force_plan']:.1f} / {r['force_sim']:.1f} | "
+                    f"{r['push_plan']:.3f} / {r['push_sim']:.3f} | {100 * r['crouch']:.1f} | "
+                    f"{r['plan_time']:.2f} |")
 display(Markdown("\n".join(rows)))
-assert all(j.landing_error < 0.05 for j, _ in results.values()), (
-    "both methods should land within 5 cm of every target")
+
+
+def column(key, method):
+    return np.array([results[t, method][key] for t in targets])
+
+
+assert max(r["planned"] for r in results.values()) < 1e-5, (
+    "both methods' plans should land within 10 µm: the Newton solve's tolerance")
+assert all(r["single"] > 1e-3 and r["engine"] > r["single"] for r in results.values()), (
+    "every single pass should miss by over a millimetre, every simulated plan by more still")
+assert np.all(column("single", "energy") > column("single", "torque")), (
+    "the energy method's single pass should miss by more than the torque method's")
+assert all(results[t, "energy"]["single_jump"].landing[0] < t[0] for t in targets), (
+    "the energy method's single pass should land short of every target")
+assert np.all(column("force_sim", "torque") > 2 * column("force_sim", "energy")) and np.all(
+    column("force_plan", "torque") > column("force_plan", "energy")), (
+    "the torque method's push should press harder than the energy method's, in the plan "
+    "and over twice as hard in the engine")
+assert np.all(column("push_plan", "torque") < column("push_plan", "energy")) and np.all(
+    column("push_sim", "torque") < column("push_sim", "energy")), (
+    "the torque method's push should be the shorter, in the plan and in the engine")
+assert np.all(column("crouch", "energy") > column("crouch", "torque")), (
+    "the energy method should crouch deeper")
+assert np.all(column("push_sim", "torque") < 0.1) and np.all(column("force_sim", "energy") < 5), (
+    "in the engine the torque push should last under 0.1 s, the energy push peak under 5 "
+    "body weights")
 
 # %% [markdown]
-# Both land within a fraction of a millimetre. The elastic column differs tenfold, and
-# not because the torque jump crouches deeper: the torque method runs the same springs
-# `TORQUE_METHOD_GAIN` times stiffer. Section 2 says why.
+# Read the table column by column. The plan's landing error is the same nothing for both
+# methods. The single pass separates them: the torque method's misses by centimetres,
+# long or short by distance (notebook 06), the energy method's by more, and always short
+# (notebook 07). In the engine both miss by far more, since neither plan is a motion the body can
+# make (notebooks 07 and 09). The torque method pushes harder and shorter: its springs
+# run `TORQUE_METHOD_GAIN` times stiffer (section 2), and in the engine they press the
+# feet with many body weights for a few hundredths of a second, where the energy
+# method's push stays at a few body weights, near people's 2-3 (Linthorne 2001,
+# *Am. J. Phys.* 69, 1198). The energy method crouches deeper, since its crouch must
+# store the takeoff's energy in the rig's own, softer springs.
 
 # %%
-torque, energy = results[(0.8, 0.0), "torque"][0], results[(0.8, 0.0), "energy"][0]
-fig, ax = plt.subplots(figsize=(7, 3))
-for j, c in ((torque, "C0"), (energy, "C1")):
-    ax.plot(j.motion.com[:, 0], j.motion.com[:, 1], color=c, label=f"{j.method} CoM")
-    ax.plot(j.motion.root_position[:, 0], j.motion.root_position[:, 1], ":", color=c,
-            label=f"{j.method} pelvis")
+torque, energy = results[(0.8, 0.0), "torque"]["jump"], results[(0.8, 0.0), "energy"]["jump"]
+fig, ax = plt.subplots(figsize=(9, 3.6))
+for key, c in (("torque", "C0"), ("energy", "C1")):
+    r = results[(0.8, 0.0), key]
+    ax.plot(r["jump"].motion.com[:, 0], r["jump"].motion.com[:, 1], color=c,
+            label=f"{key}: plan")
+    ax.plot(r["single_jump"].motion.com[:, 0], r["single_jump"].motion.com[:, 1], ":",
+            color=c, label=f"{key}: single pass")
+    ax.plot(r["sim"].motion.com[:, 0], r["sim"].motion.com[:, 1], "--", color=c,
+            label=f"{key}: engine")
 ax.plot(0.8, 0.0, "r*", ms=12)
-ax.set_aspect("equal")
-ax.legend(fontsize=7)
+ax.legend(fontsize=7, ncol=3, loc="upper left")
 ax.set_xlabel("x (m)")
-ax.set_ylabel("y (m)")
+ax.set_ylabel("CoM y (m)")
+ax.set_ylim(-0.05, 2.3)
+ax.set_title("target (0.8, 0): the plans, their single passes and the engine")
 plt.show()
 
 # %% [markdown] tags=["exercise"]
@@ -123,6 +200,11 @@ answer_08_2 = torque.landing_error / max(energy.landing_error, 1e-12)
 result = check("08.2", answer_08_2, torque=torque, energy=energy)
 assert result.correct, result
 result
+
+# %% [markdown]
+# Whichever landed closer and by whatever ratio, both errors are below a micrometre
+# (the table): the answer says where two Newton solves stopped, not which method aims
+# better. The single pass and the engine columns are the comparison.
 
 # %% [markdown]
 # ## 2. Energy used: where the torque chain's work goes
@@ -170,10 +252,12 @@ variants = (("torque", "torque", {}),
             ("energy, seed's budget", "energy", {}))
 rows = ["| target | method | stored (J) | released (J) | kinetic + potential (J) | share |",
         "|---|---|---|---|---|---|"]
-share = {}
+share, budget_jumps = {}, {}
 for t in budget_targets:
     for name, method, opts in variants:
-        b_ = jl.plan_jump(rig, t, method=method, n_samples=n_samples, **opts).budget
+        j_ = budget_jumps[t, name] = jl.plan_jump(rig, t, method=method, n_samples=n_samples,
+                                                 **opts)
+        b_ = j_.budget
         released = b_.elastic - b_.remaining
         share[t, name] = b_.required_full / released
         rows.append(f"| {t} | {name} | {b_.elastic:.0f} | {released:.0f} | "
@@ -220,10 +304,100 @@ assert result.correct, result
 result
 
 # %% [markdown]
+# ### The share in the engine
+#
+# The plan's share is bookkeeping: neither method's push is driven by its springs in the
+# plan (the torque chain's pushes cancel, the energy thrust is kinematic). In the engine
+# the springs do push, and the share can be measured without a model of the push.
+# `Simulation.energy` is an `EnergyLedger`: over the run, the change of the kinetic
+# energy of all the segments equals the work of every force, the springs', gravity's, the
+# PD actuators', the ground contacts', the joint limits' and the integration's residue,
+#
+# $$\Delta E_k = W_s + W_g + W_a + W_c + W_l + \varepsilon .$$
+#
+# Gravity's work is minus the rise of the potential energy, $W_g = -M g\,\Delta y_c$, so
+# the mechanical energy the body gains is $\Delta E_k + M g\,\Delta y_c = W_s + W_a + W_c
+# + W_l + \varepsilon$, and the share of the springs' work that reaches the body is
+#
+# $$\eta = \frac{\Delta E_k + M g\,\Delta y_c}{W_s} = 1 + \frac{W_a + W_c + W_l + \varepsilon}{W_s} .$$
+#
+# η = 1 would mean the springs alone paid for the takeoff; η < 1 that the other forces
+# took some of their work, η > 1 that they added to it. Unlike the plan's share, ΔE_k
+# counts the segments' motion about the CoM as well. The ledger must cover the push only,
+# from the windup pose at rest (so ΔE_k is the kinetic energy at takeoff) to the first
+# step without foot contact: run the engine again with one frame per engine step, ending
+# at the takeoff step.
+
+# %%
+def push_ledger(jump, sim):
+    """The engine's EnergyLedger from the windup pose to the takeoff step of ``sim``."""
+    steps = round((sim.takeoff_time - sim.motion.times[0]) / sim.timestep)
+    push = jl.simulate(jump, fps=1 / sim.timestep, duration=(steps + 0.5) * sim.timestep)
+    assert np.allclose(push.motion.com_velocity[-1], sim.takeoff_velocity), (
+        "the push-only run should end with the full run's takeoff velocity")
+    return push.energy
+
+
+rows = ["| target | method | share in the plan | spring work W_s (J) | actuators W_a (J) "
+        "| contacts W_c (J) | limits W_l (J) | residue ε (J) | body gains (J) "
+        "| share in the engine η |",
+        "|---|---|---|---|---|---|---|---|---|---|"]
+eta, push_residue = {}, {}
+for t in budget_targets:
+    for name, _, _ in variants:
+        j = budget_jumps[t, name]
+        e = push_ledger(j, jl.simulate(j))
+        gain = e.kinetic_change - e.gravity_work
+        eta[t, name] = gain / e.spring_work
+        other = e.actuator_work + e.contact_work + e.limit_work + e.residual
+        assert np.isclose(eta[t, name], 1 + other / e.spring_work), (
+            "η should equal 1 + (W_a + W_c + W_l + ε) / W_s")
+        eta[t, name, "actuators"] = e.actuator_work
+        eta[t, name, "contacts"] = e.contact_work
+        push_residue[t, name] = e.residual
+        rows.append(f"| {t} | {name} | {share[t, name]:.2f} | {e.spring_work:.0f} | "
+                    f"{e.actuator_work:.0f} | {e.contact_work:.0f} | {e.limit_work:.0f} | "
+                    f"{e.residual:.0f} | {gain:.0f} | {eta[t, name]:.2f} |")
+display(Markdown("\n".join(rows)))
+for name, _, _ in variants:
+    v = np.array([eta[t, name] for t in budget_targets])
+    print(f"{name}: η = {v.min():.2f}-{v.max():.2f} in the engine")
+for t in budget_targets:
+    assert eta[t, "torque"] < 0.5 and eta[t, "torque", "actuators"] < 0 and (
+        eta[t, "torque", "contacts"] < 0), (
+        "in the engine the torque method's actuators and contacts should take work from its "
+        "springs, leaving under half for the body")
+    assert eta[t, "energy, seed's budget"] > 1 and eta[t, "energy, seed's budget", "actuators"] > 0, (
+        "under the seed's budget the actuators should add to the springs' work")
+    assert eta[t, "energy, fuller budget"] < 1 and eta[t, "energy, fuller budget", "actuators"] < 0, (
+        "under the fuller budget the springs should do more work than the body gains, the "
+        "actuators taking some")
+res_torque = max(abs(push_residue[t, "torque"]) for t in budget_targets)
+res_energy = max(abs(push_residue[t, name]) for t in budget_targets
+                 for name, _, _ in variants if name != "torque")
+assert res_torque > res_energy, "the largest integration residue should be the torque springs'"
+
+# %% [markdown]
+# In the engine the PD actuators track the planned angles, so the body gets the energy
+# the planned motion needs, and the actuators and the ground make up the difference with
+# the springs. The torque method's stiff springs do far more work than the takeoff needs:
+# the actuators brake them ($W_a < 0$) and the feet's contacts soak up work ($W_c < 0$),
+# so only a fraction of their work (printed) reaches the body. Under the seed's budget
+# the springs store too little and the actuators add the rest (η > 1), as the plan's
+# share above already says; under the fuller budget the springs store a little more
+# than the takeoff needs and the actuators take the slack (η < 1). The residue ε is the
+# engine's integration error, largest for the stiff torque springs. Either way the
+# springs alone do not make the jump; notebook 12 runs the springs without the
+# actuators.
+
+# %% [markdown]
 # ## 3. Sensitivity to k and to the windup time
 #
 # Both methods need constants: the muscle stiffness and the windup time. Scale every k,
-# or change the windup time, and replan. The panel keeps every setting you try on the
+# or change the windup time, and replan. With the thrust's corrections on, every plan
+# that reaches the target lands within micrometres of it, so the plots show the single
+# pass (`thrust_corrections=0`): how each method's open loop answers the constants. The
+# panel further down plans single passes too, and keeps every setting you try on the
 # right.
 
 # %%
@@ -235,40 +409,53 @@ for m in sens_k:
     for s in scales:
         try:
             sens_k[m].append(jl.plan_jump(rig.with_stiffness(s), (0.8, 0.0), method=m,
-                                          n_samples=n_samples).landing_error)
+                                          n_samples=n_samples,
+                                          thrust_corrections=0).landing_error)
         except jl.JumpLabError:
             sens_k[m].append(np.nan)
     for tw in windups:
         try:
             sens_t[m].append(jl.plan_jump(rig, (0.8, 0.0), method=m, t_windup=tw,
-                                          n_samples=n_samples).landing_error)
+                                          n_samples=n_samples,
+                                          thrust_corrections=0).landing_error)
         except jl.JumpLabError:
             sens_t[m].append(np.nan)
 fig, ax = plt.subplots(1, 2, figsize=(10, 3))
 for m, c in (("torque", "C0"), ("energy", "C1")):
-    ax[0].plot(scales, 1000 * np.array(sens_k[m]), "o-", color=c, label=m)
-    ax[1].plot(windups, 1000 * np.array(sens_t[m]), "o-", color=c, label=m)
+    ax[0].plot(scales, 100 * np.array(sens_k[m]), "o-", color=c, label=m)
+    ax[1].plot(windups, 100 * np.array(sens_t[m]), "o-", color=c, label=m)
 ax[0].set_xlabel("stiffness × default")
 ax[1].set_xlabel("windup time (s)")
 for a in ax:
-    a.set_ylabel("landing error (mm)")
+    a.set_ylabel("single-pass landing error (cm)")
+    a.set_ylim(bottom=0)
     a.legend(fontsize=7)
 plt.show()
 for m in sens_k:
     lost = [s for s, e in zip(scales, sens_k[m], strict=True) if not np.isfinite(e)]
     print(f"{m}: out of reach at k × {lost}" if lost else f"{m}: every stiffness reaches 0.8 m")
+    print(f"  single pass (cm): k × {scales}: {np.round(100 * np.array(sens_k[m]), 1)}; "
+          f"windup {windups} s: {np.round(100 * np.array(sens_t[m]), 1)}")
 stiff = np.array(scales) >= 1.0
 assert all(np.isfinite(np.array(sens_k[m])[stiff]).all() for m in sens_k), (
     "both methods should reach 0.8 m at the default stiffness and above")
-assert all(np.nanmax(sens_k[m]) < 1e-3 for m in sens_k), (
-    "wherever a method reaches the target it should land within 1 mm")
+e_k, e_t = np.array(sens_k["energy"]), np.array(sens_t["energy"])
+t_k, t_t = np.array(sens_k["torque"]), np.array(sens_t["torque"])
+assert np.all(np.diff(e_k[np.isfinite(e_k)]) > 0) and np.ptp(e_t) < 1e-3, (
+    "the energy method's single pass should miss by more on stiffer springs, and by the same "
+    "for every windup time")
+assert np.nanmin(np.concatenate([e_k, e_t])) > 2 * np.nanmax(np.concatenate([t_k, t_t])), (
+    "at every setting the energy method's single pass should miss by over twice the torque's")
 
 # %% [markdown]
-# Where a method can reach the target at all, the landing error stays below a
-# millimetre: the thrust is solved for the target, whatever k and the windup time are.
-# What k changes is whether the target is reachable and how deep the crouch must be. How
-# fast does the reach grow with k? Measure it: the greatest takeoff speed of each method on
-# springs scaled by k, and the flat reach v²/g it gives.
+# The energy method's single pass misses by decimetres at every setting, a little more on
+# stiffer springs, and by the same distance whatever the windup time (printed): its crouch
+# and push come out the same. The torque method's misses by up to a few centimetres, up
+# and down with no trend. With the corrections on,
+# both land on the target wherever they reach it; what k changes is whether the target
+# is reachable and how deep the crouch must be. How fast does the reach grow with k?
+# Measure it: the greatest takeoff speed of each method on springs scaled by k, and the
+# flat reach v²/g it gives.
 
 # %%
 k_scales = np.array([0.6, 0.8, 1.0, 1.5, 2.0])
@@ -318,7 +505,8 @@ result
 # %%
 from jumplab.widgets.compare import sensitivity_panel
 
-sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=0.8, n_samples=n_samples)
+sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=0.8, n_samples=n_samples,
+                         thrust_corrections=0)
 sens
 
 # %% [markdown] tags=["exercise"]
@@ -334,7 +522,8 @@ check("08.5", answer_08_5, panel=sens)
 from jumplab.widgets.compare import sensitivity_panel
 
 rig = jl.humanoid_2d()
-sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=0.8, n_samples=256)
+sens = sensitivity_panel(rig, k_scale=1.0, t_windup=0.3, x=0.8, n_samples=256,
+                         thrust_corrections=0)
 
 # %% tags=["solution"]
 answer_08_5 = "no"      # reach ∝ k: 0.6 × 1.24 m = 0.74 m < 0.8 m
@@ -350,56 +539,110 @@ sens.set(k_scale=1.0)
 
 # %% [markdown]
 # ## 4. Landing error over a grid of targets
+#
+# The single pass and the engine, over targets from 0.3 to 1.2 m and from 0.3 m below to
+# 0.3 m above the start (white: out of reach; a cross: the simulated body fell).
 
 # %%
 xs = np.linspace(0.3, 1.2, 7)
 ys = np.linspace(-0.3, 0.3, 5)
-maps = {m: np.full((len(ys), len(xs)), np.nan) for m in ("torque", "energy")}
-for m in maps:
+maps = {(m, k): np.full((len(ys), len(xs)), np.nan)
+        for m in ("torque", "energy") for k in ("single pass", "engine")}
+fell = {m: np.zeros((len(ys), len(xs)), bool) for m in ("torque", "energy")}
+for m in ("torque", "energy"):
     for i, y in enumerate(ys):
         for j, x in enumerate(xs):
             try:
-                maps[m][i, j] = jl.plan_jump(rig, (float(x), float(y)), method=m,
-                                             n_samples=128).landing_error
+                jj = jl.plan_jump(rig, (float(x), float(y)), method=m, n_samples=128)
+                single = jl.plan_jump(rig, (float(x), float(y)), method=m, n_samples=128,
+                                      thrust_corrections=0)
             except jl.JumpLabError:
-                pass
-fig, ax = plt.subplots(1, 2, figsize=(10, 3.2), sharey=True)
-for a, m in zip(ax, maps, strict=True):
-    im = a.pcolormesh(xs, ys, 1000 * maps[m], shading="nearest", cmap="magma_r")
-    fig.colorbar(im, ax=a, label="landing error (mm)")
-    a.set_title(m)
+                continue
+            sim = jl.simulate(jj)
+            maps[m, "single pass"][i, j] = single.landing_error
+            maps[m, "engine"][i, j] = sim.landing_error
+            fell[m][i, j] = sim.fell
+fig, ax = plt.subplots(2, 2, figsize=(10, 6), sharex=True, sharey=True)
+for row, k in enumerate(("single pass", "engine")):
+    top = np.nanmax([np.nanmax(maps[m, k]) for m in ("torque", "energy")])
+    for col, m in enumerate(("torque", "energy")):
+        a = ax[row, col]
+        im = a.pcolormesh(xs, ys, 100 * maps[m, k], shading="nearest", cmap="magma_r",
+                          vmin=0, vmax=100 * top)
+        fig.colorbar(im, ax=a, label=f"{k} landing error (cm)")
+        if k == "engine":
+            yy, xx = np.nonzero(fell[m])
+            a.plot(xs[xx], ys[yy], "x", color="C2", ms=6)
+        a.set_title(f"{m}: {k}")
+    ax[row, 0].set_ylabel("target y (m)")
+for a in ax[1]:
     a.set_xlabel("target x (m)")
-ax[0].set_ylabel("target y (m)")
 plt.show()
-print("reachable share:", {m: float(np.isfinite(v).mean()) for m, v in maps.items()})
-assert np.isfinite(maps["energy"]).any(), "the energy method should reach some of the map's targets"
+for m in ("torque", "energy"):
+    ok = np.isfinite(maps[m, "engine"])
+    print(f"{m}: reaches {ok.mean():.0%} of the grid; median landing error, single pass "
+          f"{100 * np.nanmedian(maps[m, 'single pass']):.1f} cm, engine "
+          f"{100 * np.nanmedian(maps[m, 'engine']):.0f} cm; the simulated body fell on "
+          f"{fell[m][ok].mean():.0%} of them")
+assert np.isfinite(maps["energy", "engine"]).any(), (
+    "the energy method should reach some of the map's targets")
+for m in ("torque", "energy"):
+    ok = np.isfinite(maps[m, "engine"])
+    assert np.all(maps[m, "engine"][ok] > maps[m, "single pass"][ok]), (
+        f"the {m} method's simulated plans should miss by more than its single passes, "
+        "everywhere")
+assert np.nanmedian(maps["energy", "single pass"]) > 2 * np.nanmedian(
+    maps["torque", "single pass"]), (
+    "over the grid the energy method's single pass should miss by over twice the torque's")
+flat = int(np.argmin(np.abs(ys)))
+for m in ("torque", "energy"):
+    print(f"{m}, single pass on the flat (cm):", np.round(100 * maps[m, "single pass"][flat], 1))
+e_flat = maps["energy", "single pass"][flat]
+t_flat = maps["torque", "single pass"][flat]
+assert np.all(np.diff(e_flat[np.isfinite(e_flat)]) > 0), (
+    "on the flat the energy method's single pass should miss more the farther the target")
+assert 0 < np.nanargmin(t_flat) < np.isfinite(t_flat).sum() - 1, (
+    "on the flat the torque method's single pass should miss least in the middle of the range")
+
+# %% [markdown]
+# Over the whole grid the maps tell the same story as section 1. The single pass misses
+# by centimetres for the torque method, least in the middle of the range, and by more
+# for the energy method, the more the farther the target (printed for the flat row). In
+# the engine both miss by far more everywhere; the crosses and the printed shares say how
+# often the simulated body fell. The corrected plans, not mapped, land within
+# micrometres on every reachable target.
 
 # %% [markdown]
 # ## 5. One target, both jumps
+#
+# The panel plans both methods with `thrust_corrections=0`, so its paths and its
+# landing-error bars are the single passes' (the corrected plans land on the target).
 
 # %%
 from jumplab.widgets.compare import compare_panel
 
-both = compare_panel(rig, x=0.8, y=0.0, n_samples=n_samples)
+both = compare_panel(rig, x=0.8, y=0.0, n_samples=n_samples, thrust_corrections=0)
 both
 
 # %%
 both.set(x=0.6, y=0.1)
-assert both.result["torque_error"] < 0.05 and both.result["energy_error"] < 0.05, (
-    "both methods should land the slider's target within 5 cm")
+assert both.result["energy_error"] > 2 * both.result["torque_error"] > 0, (
+    "at the slider's target the energy method's single pass should miss by over twice the "
+    "torque's")
 both.set(x=0.8, y=0.0)
 
 # %% [markdown]
 # ## Summary
 #
-# - Both methods land on target; the thrust solve refines whatever the windup chose.
-# - They differ in what they sample for (acceleration against energy), hence in windup depth, stored energy and planning time.
-# - On the same springs the energy method's budget closes (with the fuller budget), while the seed's torque chain turns only a small share of its springs' work into motion and needs them TORQUE_METHOD_GAIN ≈ 16.9× stiffer: an inconsistency of the chain, not a physical loss.
+# - Both methods' plans land on target within micrometres: the Newton solve of the thrust's tolerance, not a difference between the methods.
+# - What differs: the seed's single pass (`thrust_corrections=0`) misses by centimetres for the torque method and by decimetres, always short, for the energy method; simulated in the engine both miss by far more.
+# - The torque method pushes harder and shorter (many body weights for a few hundredths of a second in the engine) and crouches less deep; the energy method's push stays near people's 2-3 body weights.
+# - The seed's torque chain turns only a small share of its springs' work into motion and needs them TORQUE_METHOD_GAIN ≈ 16.9× stiffer. In the engine, η = (ΔE_k + M g Δy_c) / W_s = 1 + (W_a + W_c + W_l + ε) / W_s: the actuators and contacts take most of the torque springs' work, and add to the energy springs' under the seed's budget.
 # - The stiffness and the windup time change what is reachable and how deep the crouch is: the takeoff speed grows like √k, the reach in proportion to k.
 #
 # ## What to try next
 #
-# - Repeat the grid with `form="seed"` for the torque method.
+# - Repeat the grid with `form="seed"` for the torque method, or with `thrust_corrections=1`.
 # - Map the error for the 3D rig with targets to the side.
 # - Notebook 09 shows the limitations of both.
 #

@@ -72,6 +72,37 @@ PLAN_SLOW = SimpleNamespace(takeoff_velocity=np.array([1.9, 2.5]))
 SIM_FAST = SimpleNamespace(takeoff_speed=4.1)
 
 
+# -- notebook 13: the takeoff event by hand, and stand-ins for its two panels ----------------
+def _takeoff_step_by_hand(fy, start, min_steps):
+    fy = np.asarray(fy, float)
+    for k in range(int(start), len(fy) - int(min_steps) + 1):
+        if np.all(fy[k:k + int(min_steps)] <= 0):
+            return k
+    return -1
+
+
+def _takeoff_first_zero(fy, start, min_steps):
+    return _takeoff_step_by_hand(fy, start, 1)
+
+
+class _PushPanel:
+    """A stand-in for notebook 13's replan panel: push time by target distance."""
+
+    push = {0.5: 0.17, 0.75: 0.22}
+
+    def __init__(self):
+        self.result = {}
+
+    def set(self, x):
+        self.result = {"push_time": self.push[round(x, 2)]}
+
+
+def _leg_panel():
+    from jumplab.widgets.landing import LegSpringPanel
+
+    return LegSpringPanel(speed=2.1, render=False)
+
+
 # -- the code and predict-then-slide exercises of notebooks 00-05, answered by hand ----------
 def _jump_00():
     import jumplab as jl
@@ -198,6 +229,9 @@ CASES = {
     "11.6": ({}, 1 / 60, 60.0),
     "12.1": ({}, THIGH_T, THIGH_T_NO_SPIN),
     "12.2": ({"jump": PLAN_SLOW, "sim": SIM_FAST}, "yes", "no"),
+    "13.1": ({}, _takeoff_step_by_hand, _takeoff_first_zero),
+    "13.2": ({"panel": _leg_panel()}, "double", "quadruple"),
+    "13.3": ({"panel": _PushPanel()}, "longer", "shorter"),
 }
 
 

@@ -282,6 +282,7 @@ result
 # | [10](10-visualisation.ipynb) | Seeing the jump: every visualisation |
 # | [11](11-beyond-the-seed.ipynb) | Beyond the seed: apex height, obstacles and BVH |
 # | [12](12-true-dynamics.ipynb) | True dynamics: the leg as a chain of rigid bodies |
+# | [13](13-jumping-in-physics.ipynb) | Jumping in physics |
 #
 # Solutions to every exercise are in `notebooks/solutions/`.
 

@@ -16,7 +16,7 @@
 # %% [markdown]
 # # 12 · True dynamics: the leg as a chain of rigid bodies
 #
-# ← previous: [11 Beyond the seed: apex height, obstacles and BVH](11-beyond-the-seed.ipynb)
+# ← previous: [11 Beyond the seed: apex height, obstacles and BVH](11-beyond-the-seed.ipynb) · next: [13 Jumping in physics](13-jumping-in-physics.ipynb) →
 #
 # **In this notebook you will**
 #
@@ -867,4 +867,4 @@ assert all(sim_v > plan_v for plan_v, sim_v in faster.values()), (
 # - Add damping to `ch.simulate_chain(..., damping=...)` and watch the energy drift away.
 # - Back to [00 start here](00-start-here.ipynb) for the contents.
 #
-# ← previous: [11 Beyond the seed: apex height, obstacles and BVH](11-beyond-the-seed.ipynb)
+# ← previous: [11 Beyond the seed: apex height, obstacles and BVH](11-beyond-the-seed.ipynb) · next: [13 Jumping in physics](13-jumping-in-physics.ipynb) →

@@ -1,0 +1,891 @@
+# ---
+# jupyter:
+#   jupytext:
+#     cell_metadata_filter: tags,-all
+#     notebook_metadata_filter: kernelspec,-jupytext.text_representation.jupytext_version
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#   kernelspec:
+#     display_name: Python 3 (jumplab)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 13 · Jumping in physics
+#
+# ← previous: [12 True dynamics: the leg as a chain of rigid bodies](12-true-dynamics.ipynb)
+#
+# **In this notebook you will**
+#
+# - plan jumps with `method="physics"`, whose every frame is a MuJoCo simulation, and follow
+#   its state machine stage by stage: path estimation, windup, thrust, in-air, landing
+# - compare what each stage planned with what the engine did
+# - watch the aim converge: the simulated landing error, engine batch after engine batch
+# - derive the landing's ground force from energy with sympy, $\bar F = Mg + Mv^2/(2d)$, and
+#   set it beside the engine's measured forces and a leg spring whose stiffness you slide
+# - put the torque, energy and physics methods side by side in the engine, on the same targets
+# - replan the physics jump with a slider
+#
+# Sliders update their plots when released. Exercises end with a self-check: replace the `...` with your answer and run the cell.
+
+# %% [markdown] tags=["solution"]
+# # 13 · Jumping in physics: solutions
+#
+# For instructors: the exercises of [13-jumping-in-physics](../13-jumping-in-physics.ipynb) answered, each asserted against its self-check.
+
+# %% tags=["setup"]
+# %matplotlib inline
+import time
+from unittest import mock
+
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from IPython.display import Markdown, display
+
+import jumplab as jl
+from jumplab.controller import engine_aim as ea
+from jumplab.controller import engine_plan as ep
+from jumplab.exercises import check
+from jumplab.physics.chain import HUMAN_VERTICAL_JUMP as people
+from jumplab.physics.mjcf import DEFAULT_FRICTION
+from jumplab.stages import STAGE_COLOURS
+from jumplab.widgets.landing import SETTLE, landing_peak, push_peak
+
+
+def show(lhs, expr):
+    """Display ``lhs = expr`` as LaTeX."""
+    display(Markdown(f"$${lhs} = {sp.latex(expr)}$$"))
+
+
+# %% [markdown]
+# ## 1. One call, five stages
+#
+# `plan_jump(rig, target, method="physics")` does not move the character itself. It chooses
+# the set points of the engine's PD actuators (one per joint) over time, and MuJoCo moves the
+# body: the springs (the seed's muscles), the actuators, gravity and the ground are the only
+# forces. To choose them it runs the engine many times, in batches through
+# `mujoco.rollout`; then it runs the chosen jump once more, from standing at rest. That run
+# is `jump.motion`, and `jump.options["simulation"]` holds its ground forces, step by step.
+#
+# Three targets on flat ground, planned once and kept for the whole notebook. The first call
+# also builds the rig's engine model, measures the character's reach in the engine and fills
+# a table of first guesses; all three are cached for the rig.
+
+# %%
+rig = jl.humanoid_2d()
+W = rig.mass * 9.81                         # body weight, N
+targets = (0.5, 0.75, 1.0)
+jumps, plan_time = {}, {}
+for x in targets:
+    t0 = time.perf_counter()
+    jumps[x] = jl.plan_jump(rig, (x, 0.0), method="physics")
+    plan_time[x] = time.perf_counter() - t0
+for x in targets:
+    j = jumps[x]
+    print(f"target {x:.2f} m: planned in {plan_time[x]:4.1f} s with "
+          f"{j.options['engine_runs']} engine runs; simulated landing error "
+          f"{100 * j.landing_error:.1f} cm")
+jump = jumps[0.75]
+sim = jump.options["simulation"]
+assert np.array_equal(jump.motion.com, sim.motion.com), "the jump's frames must be the engine's"
+
+# %% [markdown]
+# The planner walks the seed's stages as a state machine (`jumplab.stages`): each stage can
+# only hand over to the next one, and the jump records the stages it went through.
+
+# %%
+from jumplab.stages import advance
+
+print(" → ".join(s.label for s in jump.stages))
+assert jump.stages == tuple(jl.Stage), "the planner must go through the five stages in order"
+try:
+    advance(jl.Stage.WINDUP, jl.Stage.LANDING)
+    raise AssertionError("the state machine should refuse to skip from windup to landing")
+except jl.JumpLabError as err:
+    print("refused:", err)
+
+# %% [markdown]
+# Path estimation happens before the first frame; the four other stages label the frames.
+# They come from the engine's events: the windup's set points end at `jump.t_windup`, the
+# thrust ends at the first engine step of a flight without foot contact (`jump.t_takeoff`),
+# the flight at the first step touching again (`jump.t_touchdown`).
+
+# %%
+m = jump.motion
+rows = ["| stage | frames | from (s) | to (s) |", "|---|---|---|---|"]
+for stage, first, stop in m.stage_spans():
+    rows.append(f"| {stage.label} | {stop - first} | {m.times[first]:.3f} | "
+                f"{m.times[stop - 1]:.3f} |")
+display(Markdown("\n".join(rows)))
+order = np.array([s.index for s in m.stages])
+assert np.all(np.diff(order) >= 0), "the frames' stages must follow the seed's order"
+assert len(m.stage_spans()) == 4, "each of the four frame stages must be one run of frames"
+
+# %%
+from jumplab.viz import draw_ghosts, make_scene
+from jumplab.viz.gizmos import draw_target
+from jumplab.viz.view import draw_ground, world_box
+
+
+def steps(s):
+    """Engine step times of a simulation, s."""
+    return np.arange(s.n_steps) * s.timestep + float(s.motion.times[0])
+
+
+def stage_bands(ax, motion):
+    for stage, first, stop in motion.stage_spans():
+        ax.axvspan(motion.times[first], motion.times[stop - 1], color=STAGE_COLOURS[stage],
+                   alpha=0.15, label=stage.label)
+
+
+fig = plt.figure(figsize=(10, 5.6))
+ax_pose = fig.add_subplot(2, 1, 1)
+scene = make_scene(2, "mpl", ax=ax_pose)
+draw_ground(scene, world_box(m, np.reshape(jump.target, (1, -1))))
+draw_target(scene, jump.target)
+draw_ghosts(scene, m, every=6)
+scene.fit()
+ax_pose.set_title("the physics method's 0.75 m jump, every 6th frame coloured by stage",
+                  fontsize=9)
+ax_f = fig.add_subplot(2, 2, 3)
+stage_bands(ax_f, m)
+ax_f.plot(steps(sim), sim.step_grf[:, 1] / W, color="k", lw=0.6)
+ax_f.set_xlabel("t (s)")
+ax_f.set_ylabel("vertical ground force (body weights)")
+ax_f.legend(fontsize=7, loc="upper left")
+ax_c = fig.add_subplot(2, 2, 4)
+stage_bands(ax_c, m)
+ax_c.plot(m.times, m.com[:, 1], color="k")
+ax_c.set_xlabel("t (s)")
+ax_c.set_ylabel("CoM height (m)")
+plt.tight_layout()
+plt.show()
+
+# %% [markdown]
+# ## 2. Stage by stage in the engine
+#
+# ### Path estimation
+#
+# As for the seed's methods: the takeoff velocity from the air time,
+# $v_0 = \Delta / t_{air} - g\, t_{air} / 2$ (notebook 04). The engine's character pushes
+# from flat feet and leaves the ground steeply (60° or more, measured when its reach is
+# calibrated), so when the least-speed air time $t^*$ would ask for a flatter takeoff than
+# `MIN_ELEVATION` (66°), the planner takes the longer air time of a 66° takeoff. Its reach
+# is its own: the top speed it reached in the engine (`jump.max_speed`), and
+# `farthest_physics` walks toward a target until the planned takeoff would need more.
+
+# %%
+est = jump.estimate
+elevation = np.degrees(np.arctan2(est.v0[1], est.v0[0]))
+far = ep.farthest_physics(rig, (3.0, 0.0))
+print(f"least-speed air time t* = {est.t_star:.3f} s; planned air time {est.t_air:.3f} s")
+print(f"planned takeoff velocity ({est.v0[0]:.2f}, {est.v0[1]:.2f}) m/s, "
+      f"{np.linalg.norm(est.v0):.2f} m/s at {elevation:.1f}° above the horizontal")
+print(f"engine's top speed {jump.max_speed:.2f} m/s: on flat ground it plans up to "
+      f"{far[0]:.2f} m")
+assert elevation >= np.degrees(ea.MIN_ELEVATION) - 0.01, (
+    "the planned takeoff must be at least MIN_ELEVATION steep")
+assert est.t_air >= est.t_star - 1e-9, "the air time can only be t* or longer"
+assert targets[-1] < far[0], "every target of this notebook should be within the reach"
+
+# %% [markdown]
+# People jump 2-2.5 m from standing (young adults); the engine's character reaches about a
+# metre, short of the seed's own calibration range (1-1.5 m, notebook 07): its actuators are
+# capped near people's peak joint moments, its push starts from a balanced crouch with flat
+# feet, and its arms only swing to a fixed schedule.
+#
+# ### Windup
+#
+# The seed's windup: balanced crouch poses sampled in the prism under the standing pelvis
+# (notebook 05), each scored by the elastic energy it stores against what the body needs:
+# the CoM's kinetic energy $\tfrac12 M |v_0|^2$, the CoM's rise during the push
+# $M g\,\Delta h$ and the segments' own kinetic energy (a tenth more). The springs give only
+# part of the push, so the need is scaled down by their share; of the best samples the most
+# balanced is chosen.
+
+# %%
+wd = jump.windup
+heights = wd.samples[:, 1]
+ok = wd.feasible
+fig, ax = plt.subplots(figsize=(6, 3.2))
+ax.plot(heights[ok], wd.stored_energy[ok], ".", color="0.6", ms=4, label="feasible samples")
+ax.plot(heights[wd.best], wd.stored_energy[wd.best], "o", mfc="none", color="C0",
+        label="best scores")
+ax.plot(heights[wd.chosen], wd.stored_energy[wd.chosen], "*", ms=12, color="C3",
+        label="chosen (most balanced)")
+ax.axhline(wd.required, color="C1", ls="--", lw=1, label="energy needed")
+ax.set_xlabel("pelvis height of the crouch (m)")
+ax.set_ylabel("elastic energy stored (J)")
+ax.legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+wind = m.stage_frames(jl.Stage.WINDUP)
+low = wind[np.argmin(m.com[wind, 1])]
+print(f"{ok.sum()} of {len(ok)} samples feasible; the chosen crouch stores "
+      f"{wd.elastic_energy:.0f} J against {wd.required:.0f} J needed")
+print(f"in the engine the CoM sinks {m.com[0, 1] - m.com[low, 1]:.3f} m, lowest at "
+      f"t = {m.times[low]:.2f} s (the set points reach the crouch at {jump.t_windup:.2f} s)")
+assert wd.chosen in wd.best and ok[wd.chosen], "the chosen crouch must be a feasible best"
+
+# %% [markdown]
+# ### Thrust
+#
+# From the crouch the pelvis set point runs along a push line with constant acceleration to
+# a commanded speed where the legs extend; the legs follow by the seed's IK, the trunk
+# turns to a commanded lean, the arms swing forward. Four numbers set the push
+# (`jump.thrust.commands`): the trunk lean added to the crouch's (rad), the set point's speed
+# at leg extension (m/s), the trunk lean at extension (rad) and the push line's elevation
+# (rad). The PD torques saturate at about people's peak joint moments, so the set point's
+# speed is a command, not the body's speed: the aim (section 4) finds the commands that
+# give the takeoff it needs.
+
+# %%
+th = jump.thrust
+names = ("lean added", "set-point speed", "lean at extension", "push-line elevation")
+print(", ".join(f"{n} {v:.3f}" for n, v in zip(names, th.commands, strict=True)))
+v_sim = jump.takeoff_velocity
+t = steps(sim)
+first = sim.step_grf[t < SETTLE, 1].max() / W
+peak_push = push_peak(jump)
+print(f"push from {jump.t_windup:.2f} s to the takeoff at {jump.t_takeoff:.3f} s: "
+      f"{jump.t_thrust:.3f} s")
+print(f"takeoff velocity: planned ({est.v0[0]:.2f}, {est.v0[1]:.2f}) m/s, simulated "
+      f"({v_sim[0]:.2f}, {v_sim[1]:.2f}) m/s")
+print(f"largest vertical ground force in the push {peak_push:.1f} body weights (the first "
+      f"{1000 * SETTLE:.0f} ms, where the standing feet settle on the floor, peak at "
+      f"{first:.1f} and are left out)")
+rows = people.compare(v_sim[1], peak_push, jump.t_thrust)
+for key, (value, (lo, hi), inside) in rows.items():
+    print(f"  {key}: {value:.2f} (people {lo}-{hi}{'' if inside else ', outside'})")
+b = jump.budget
+print(f"the springs store {b.elastic:.0f} J in the crouch; at takeoff the body has "
+      f"{b.kinetic:.0f} J of kinetic energy and has risen by {b.potential:.0f} J")
+assert peak_push > 1.0, "a push that leaves the ground must press with more than body weight"
+assert v_sim[1] > 0 and jump.t_thrust > 0, "the body must leave the ground upward, after a push"
+
+# %% [markdown]
+# People's reference is the standing vertical jump on a force platform (Linthorne 2001,
+# *Am. J. Phys.* 69, 1198): a push of about 0.25-0.35 s peaking at 2-3 body weights. The
+# comparison above says where the engine's push falls outside it.
+#
+# Takeoff is an event of the engine: the first step of a flight without foot contact that
+# lasts at least `MIN_AIR` = 20 ms (shorter gaps are a foot skipping during the push). The
+# aim reads MuJoCo's contact flag; the force record says the same from the ground's side.
+# `engine_aim.first_flight` takes any per-step contact array; give it "the vertical
+# ground force is positive":
+
+# %%
+dt = sim.timestep
+fy = sim.step_grf[:, 1]
+k_windup = int(round(jump.t_windup / dt))
+k_force = ea.first_flight(fy > 0, dt, k_windup)
+k_flag = int(round(jump.t_takeoff / dt))
+k_start = ea.first_flight(fy > 0, dt, 0)
+print(f"the force is zero from step {k_force} on ({1000 * k_force * dt:.1f} ms); the contact "
+      f"flag the aim read turns off at step {k_flag} ({1000 * k_flag * dt:.1f} ms)")
+print(f"the last push step carries {fy[k_force - 1] / W:.1f} body weights")
+print(f"searched from step 0 instead of the end of the windup, the first 20 ms without force "
+      f"starts at step {k_start} ({1000 * k_start * dt:.1f} ms)")
+assert k_force is not None and 0 <= k_flag - k_force <= int(round(0.02 / dt)), (
+    "the force must vanish at most 20 ms before the contact flag")
+assert fy[k_force:k_force + int(round(0.02 / dt))].max() == 0.0, (
+    "the flight must begin with 20 ms without ground force")
+gap = k_flag - k_force
+display(Markdown(
+    f"The ground force falls from {fy[k_force - 1] / W:.1f} body weights to zero in one step: "
+    "the legs leave the floor while still pushing hard, where a person's force fades to zero "
+    "as the legs straighten. "
+    + (f"MuJoCo keeps reporting a contact for {gap} more steps ({1000 * gap * dt:.0f} ms) "
+       "while the feet hover inside its contact margin with no force."
+       if gap else "The contact flag turns off on the same step.")
+    + (f" Searched from the first step, a flight shows up at {1000 * k_start * dt:.0f} ms: "
+       "the standing feet bounce off the floor as the run starts, so the search must begin "
+       "after the windup." if k_start is not None and k_start < k_windup else "")))
+
+# %% [markdown] tags=["exercise"]
+# ### Exercise 13.1: The takeoff event
+#
+# Write `takeoff_step(fy, start, min_steps)`: from a per-step array of vertical ground force `fy` (N, shape (n,)), return the first step `k >= start` that opens a flight, a run of `min_steps` steps with no contact force (`fy <= 0` on each of `fy[k:k + min_steps]`); return -1 when there is none. Shorter runs without force are a foot skipping, not the takeoff. The check runs it on test records; the cell after it runs it on the engine's force record of the 0.75 m jump.
+
+# %% tags=["answer"]
+def takeoff_step(fy, start, min_steps):
+    ...  # your code here
+
+
+answer_13_1 = ...  # your function: answer_13_1 = takeoff_step
+check("13.1", answer_13_1)
+
+# %% tags=["solution"]
+def takeoff_step(fy, start, min_steps):  # noqa: F811 (the blank above, answered)
+    free = np.asarray(fy, dtype=float) <= 0.0
+    for k in range(int(start), free.size - int(min_steps) + 1):
+        if free[k:k + int(min_steps)].all():
+            return k
+    return -1
+
+
+answer_13_1 = takeoff_step
+result = check("13.1", answer_13_1)
+assert result.correct, result
+result
+
+# %%
+if answer_13_1 is not ...:
+    mine = answer_13_1(fy, k_windup, int(round(ea.MIN_AIR / dt)))
+    print(f"your takeoff step: {mine}; the force record's: {k_force}")
+    assert mine == k_force, "your function should find the engine's takeoff step"
+
+# %% [markdown]
+# ### In-air
+#
+# After takeoff only gravity acts, so the CoM flies a parabola and the whole-body angular
+# momentum about the CoM stays constant. The legs come forward to the touchdown pose;
+# whatever they do turns the trunk the other way, and the engine keeps the account.
+# `jl.check_physics` judges the frames by Newton-Euler (notebook 09), here with the
+# engine's own friction, up to the touchdown:
+
+# %%
+def until(motion, t_end):
+    """The frames of ``motion`` up to time ``t_end`` (and two more)."""
+    n = int(np.searchsorted(motion.times, t_end + 1e-9)) + 2
+    return jl.Motion.from_angles(motion.rig, motion.times[:n], motion.stages[:n],
+                                 motion.angles[:n], motion.root_position[:n],
+                                 motion.root_rotation[:n], fps=motion.fps,
+                                 on_ground=motion.on_ground[:n])
+
+
+report = jl.check_physics(until(m, jump.t_touchdown), mu=DEFAULT_FRICTION)
+print(report.summary())
+L_air = report.angular_momentum[report.flight]
+air = m.stage_frames(jl.Stage.IN_AIR)
+pitch = np.degrees(m.root_rotation[air[[0, -1]]])
+print(f"angular momentum in the air {L_air.mean():+.2f} kg m²/s, spread {np.ptp(L_air):.3f}; "
+      f"trunk pitch {pitch[0]:+.1f}° at takeoff, {pitch[1]:+.1f}° at touchdown")
+assert report.ok, "the engine's jump must pass the physics check up to the touchdown"
+assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
+    "the angular momentum must stay constant in the air")
+
+# %% [markdown]
+# ### Landing
+#
+# From the simulated touchdown state the planner simulates a batch of absorbing crouches
+# (two depths of the pelvis set point, three trunk leans, two durations) and keeps the one
+# that ends standing and stillest, balanced if any does. Then the legs stand up again.
+
+# %%
+rows = ["| target | crouch depth (set point) | lean | duration | fell | balanced at the end | "
+        "CoM beyond the feet at the end |", "|---|---|---|---|---|---|---|"]
+for x in targets:
+    j = jumps[x]
+    s = j.options["simulation"]
+    mo = j.motion
+    feet = mo.contact_points[-1][:, 0]
+    c = mo.com[-1, 0]
+    beyond = max(c - feet.max(), feet.min() - c, 0.0)
+    rows.append(f"| {x:.2f} m | {j.landed.depth:.2f} m | {j.landed.lean:+.1f} rad | "
+                f"{j.landed.absorb_time:.2f} s | {s.fell} | {j.balanced} | "
+                f"{100 * beyond:.1f} cm |")
+display(Markdown("\n".join(rows)))
+n_bal = sum(jumps[x].balanced for x in targets)
+n_fell = sum(jumps[x].options["simulation"].fell for x in targets)
+display(Markdown(f"Of the {len(targets)} jumps, {n_bal} end balanced and {n_fell} fell: "
+                 + ("the landing does not yet stand the character up reliably."
+                    if n_bal < len(targets) else "every one stands.")))
+
+# %% [markdown]
+# ## 3. Planned against simulated
+#
+# The path estimate is the first aim, not the result. The aim moves its aim point by each
+# simulated miss, so the takeoff it ends with is not the planned one; and the ballistic
+# prediction from the simulated takeoff state assumes the path's touchdown pose, which the
+# last correction changes (it flexes the hips more or less in the air, moving the feet).
+
+# %%
+rows = ["| target | takeoff velocity planned → simulated (m/s) | air time planned → simulated "
+        "(s) | touchdown predicted from the takeoff state | simulated landing | landing error |",
+        "|---|---|---|---|---|---|"]
+for x in targets:
+    j = jumps[x]
+    e, v = j.estimate.v0, j.takeoff_velocity
+    rows.append(f"| {x:.2f} m | ({e[0]:.2f}, {e[1]:.2f}) → ({v[0]:.2f}, {v[1]:.2f}) | "
+                f"{j.estimate.t_air:.3f} → {j.t_air:.3f} | {j.flight.predicted[0]:.3f} m | "
+                f"{j.landing[0]:.3f} m | {100 * j.landing_error:.1f} cm |")
+display(Markdown("\n".join(rows)))
+
+fig, ax = plt.subplots(figsize=(7, 3.2))
+air = m.stage_frames(jl.Stage.IN_AIR)
+ax.plot(*jump.path.T, "--", color="0.5", label="planned CoM path (path estimate)")
+ax.plot(*m.com[air].T, "o", ms=3, color=STAGE_COLOURS[jl.Stage.IN_AIR],
+        label="engine's CoM in the air")
+ax.plot(*m.com[m.stage_frames(jl.Stage.THRUST)].T, "o", ms=3,
+        color=STAGE_COLOURS[jl.Stage.THRUST], label="engine's CoM in the push")
+ax.plot([jump.target[0]], [0.0], "kx", ms=9, label="target")
+ax.plot([jump.flight.predicted[0]], [0.0], "v", color="C1", label="predicted from takeoff")
+ax.plot([jump.landing[0]], [0.0], "^", color="C3", label="simulated landing")
+ax.axhline(0, color="0.5", lw=0.6)
+ax.set_aspect("equal")
+ax.set_xlabel("x (m)")
+ax.set_ylabel("y (m)")
+ax.legend(fontsize=7, loc="lower left", ncols=2)
+plt.tight_layout()
+plt.show()
+
+# the engine's flight is a parabola: fit one to the frames in the air
+tt = m.times[air] - jump.t_takeoff
+basis = np.column_stack([np.ones_like(tt), tt, tt**2])
+coef = np.linalg.lstsq(basis, m.com[air], rcond=None)[0]
+fit_gap = np.abs(basis @ coef - m.com[air]).max()
+print(f"a parabola fits the engine's CoM in the air to {1e3 * fit_gap:.3f} mm; its acceleration "
+      f"is ({2 * coef[2, 0]:.3f}, {2 * coef[2, 1]:.3f}) m/s², its initial velocity "
+      f"({coef[1, 0]:.3f}, {coef[1, 1]:.3f}) m/s (takeoff: ({v_sim[0]:.3f}, {v_sim[1]:.3f}))")
+assert fit_gap < 1e-4 and np.allclose(2 * coef[2], [0.0, -9.81], atol=0.01), (
+    "in the air the engine's CoM must fly a parabola under gravity alone")
+assert np.allclose(coef[1], v_sim, atol=0.01), (
+    "the parabola must start with the takeoff velocity (to the engine's half step, g dt / 2)")
+
+# %% [markdown]
+# ## 4. How the aim converges
+#
+# The jump keeps only totals of its aim (`jump.thrust.iterations` engine batches,
+# `jump.thrust.runs` engine runs), not the error after each one. To see it we listen in:
+# `unittest.mock.patch.object` swaps two functions the aim calls for wrappers that call the
+# originals and keep what they return, `engine_aim.takeoffs` (a batch of short runs from
+# rest to just after takeoff, which the takeoff aim fits) and the planner's internal
+# `engine_plan._shots` (a batch of whole flights to the touchdown, with the simulated
+# landing of each). Nothing else changes, and the engine is deterministic, so the plan must
+# come out the same as before.
+#
+# The aim has three parts (`help(engine_plan)`):
+#
+# 1. **takeoff aim**: a linear least-squares fit of the takeoff velocity and spin in three
+#    commands over the nearest runs, solved, batch after batch; one whole flight is
+#    simulated; its miss moves the aim point, and the takeoff aim runs again (at most
+#    `CORRECTIONS` = 3 times);
+# 2. **speed secant**: three flights around the best set-point speed, a line fitted through
+#    the landings, one more flight;
+# 3. **in-air correction**: from the engine state where the legs start forward (the same for
+#    every candidate), touchdown poses with more or less hip flexion, flown to the touchdown
+#    (a flight without contacts, smooth in the pose).
+
+# %%
+log = []
+real_takeoffs, real_shots = ea.takeoffs, ep._shots
+
+
+def spy_takeoffs(*args, **kwargs):
+    out = real_takeoffs(*args, **kwargs)
+    log.append(("takeoff", out, args[-1]))
+    return out
+
+
+def spy_shots(*args, **kwargs):
+    out = real_shots(*args, **kwargs)
+    part = ("in-air correction" if kwargs.get("start") is not None
+            else "takeoff aim" if log and log[-1][0] == "takeoff" else "speed secant")
+    log.append((part, out, None))
+    return out
+
+
+with mock.patch.object(ea, "takeoffs", spy_takeoffs), mock.patch.object(ep, "_shots", spy_shots):
+    again = jl.plan_jump(rig, (0.75, 0.0), method="physics")
+assert np.array_equal(again.motion.com, jump.motion.com), "listening in must not change the plan"
+
+flights = [(part, s) for part, out, _ in log if part != "takeoff" for s in out]
+errors = np.array([np.nan if s is None else s.error for _, s in flights])
+batches = [out for part, out, _ in log if part == "takeoff"]
+runs = sum(len(b[0]) for b in batches) + len(flights)
+print(f"{len(batches)} takeoff batches ({sum(len(b[0]) for b in batches)} runs) and "
+      f"{len(flights)} whole flights: {runs} engine runs (the jump reports "
+      f"{jump.thrust.runs})")
+assert runs == jump.thrust.runs, "the runs recorded must be the runs the jump counts"
+assert np.isclose(np.nanmin(errors), jump.landing_error, atol=1e-9), (
+    "the plan's landing must be the best simulated flight")
+
+fig, ax = plt.subplots(figsize=(7, 3.2))
+colours = {"takeoff aim": "C0", "speed secant": "C1", "in-air correction": "C2"}
+i = np.arange(1, len(flights) + 1)
+for part, c in colours.items():
+    sel = np.array([p == part for p, _ in flights])
+    ax.semilogy(i[sel], 100 * errors[sel], "o", color=c, label=part)
+ax.semilogy(i, 100 * np.fmin.accumulate(np.nan_to_num(errors, nan=np.inf)), "k-", lw=1,
+            label="best so far")
+ax.axhline(100 * ep.LANDING_TOLERANCE, color="0.5", ls="--", lw=0.8,
+           label="LANDING_TOLERANCE")
+ax.set_xlabel("simulated whole flight, in the order the aim ran them")
+ax.set_ylabel("simulated landing error (cm)")
+ax.legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+
+# %%
+parts = np.array([p for p, _ in flights])
+by_part = {p: np.nanmin(errors[parts == p]) for p in colours if (parts == p).any()}
+aim_err = errors[parts == "takeoff aim"]
+repeats = sum(any(np.array_equal(b[1], a[1]) for a in batches[:n])
+              for n, b in enumerate(batches))
+settled = bool(aim_err.size and aim_err[-1] < ep.LANDING_TOLERANCE)
+display(Markdown(
+    "The takeoff aim's whole flights miss by "
+    + ", ".join(f"{100 * e:.1f}" for e in aim_err) + " cm, in turn: "
+    + ("the landing corrections bring it within the tolerance." if settled else
+       "moving the aim point by the miss does not converge on its own here.")
+    + " Best simulated landing error after each part: "
+    + ", ".join(f"{p} {100 * e:.1f} cm" for p, e in by_part.items())
+    + ". The plan keeps the best flight of all."
+    + (f" {repeats} of the {len(batches)} takeoff batches repeat an earlier batch exactly; "
+       "the engine is deterministic, so they give the same takeoffs and add nothing to the fit."
+       if repeats else "")))
+
+# %% [markdown]
+# Why does the aim fit lines through many runs instead of taking Newton steps from finite
+# differences? Hold three commands at the jump's own and vary only the set-point speed:
+# one batch of short runs (`engine_aim.takeoffs`), each takeoff state flown on as a
+# parabola to the ground (`engine_aim.touchdown_point`, with the path's touchdown pose).
+
+# %%
+from jumplab.controller import engine_thrust as et
+from jumplab.controller.model import rig_model
+
+model = rig_model(rig)
+runner = et.engine_runner(rig, 9.81, m.fps)
+crouch = ea.Crouch(th.pelvis0, th.lean, float(ea.ALPHA))
+horizon = np.arange(int(round((jump.t_windup + 0.8) / runner.dt)) + 1) * runner.dt
+start = runner.initial_state(rig.rest_pose())
+coarse = np.linspace(1.5, 4.0, 26)
+fine = th.commands[1] + np.linspace(-0.1, 0.1, 21)
+speeds = np.concatenate([coarse, fine])
+cmds = np.repeat(th.commands[None], speeds.size, axis=0)
+cmds[:, 1] = speeds
+_, c0, v0, _ = ea.takeoffs(runner, model, start, horizon, crouch, jump.t_windup, cmds)
+lands = np.array([ea.touchdown_point(c, v, 0.0, est.com_offset, 9.81)[0][0]
+                  if np.all(np.isfinite(v)) else np.nan for c, v in zip(c0, v0, strict=True)])
+own = coarse.size + 10                               # the jump's own commands
+assert np.allclose(v0[own], jump.takeoff_velocity), (
+    "the same commands must give the same takeoff (the engine is deterministic)")
+fig, ax = plt.subplots(1, 2, figsize=(9, 3))
+ax[0].plot(coarse, lands[:coarse.size], "o-", ms=3)
+ax[0].axvspan(fine[0], fine[-1], color="C1", alpha=0.2)
+ax[1].plot(fine, lands[coarse.size:], "o-", ms=3, color="C1")
+ax[1].plot([th.commands[1]], [lands[own]], "*", ms=12, color="C3", label="the jump's commands")
+for a in ax:
+    a.set_xlabel("set-point speed command (m/s)")
+    a.set_ylabel("predicted landing x (m)")
+ax[1].legend(fontsize=8)
+ax[0].set_title("the whole range", fontsize=9)
+ax[1].set_title("±0.1 m/s around the jump's command", fontsize=9)
+plt.tight_layout()
+plt.show()
+slope, icpt = np.polyfit(fine, lands[coarse.size:], 1)
+scatter = np.std(lands[coarse.size:] - (slope * fine + icpt))
+step = np.nanmax(np.abs(np.diff(lands[coarse.size:])))
+top = coarse[np.nanargmax(lands[:coarse.size])]
+display(Markdown(
+    f"Over the whole range the landing first grows with the commanded speed, then falls "
+    f"beyond {top:.1f} m/s (the saturated joints cannot follow a faster set point, and the "
+    f"push turns steeper). Near the jump's command a line fits with a slope of {slope:.2f} m "
+    f"per m/s, but the landings scatter about it by {100 * scatter:.1f} cm, and two "
+    f"neighbours 0.01 m/s apart differ by up to {100 * step:.1f} cm: the contacts' noise. A "
+    "finite difference over such a step reads the noise as slope."))
+
+# %% [markdown]
+# ## 5. The landing as physics
+#
+# At touchdown the CoM falls at speed $v$. The legs stop it over a crouch: the CoM sinks a
+# depth $d$ before its downward speed is zero. On the way the ground's force does the work
+# $-\bar F d$ ($\bar F$ its mean over the depth), gravity adds $M g d$, and the kinetic
+# energy $\tfrac12 M v^2$ is gone. Solve the work-energy balance for $\bar F$:
+
+# %%
+M, g, v, d, F = sp.symbols("M g v d F", positive=True)
+balance = sp.Eq(F * d, sp.Rational(1, 2) * M * v**2 + M * g * d)
+F_mean = sp.solve(balance, F)[0]
+show(r"\bar F", F_mean)
+in_bw = sp.expand(F_mean / (M * g))
+show(r"\frac{\bar F}{M g}", in_bw)
+assert sp.simplify(F_mean - (M * g + M * v**2 / (2 * d))) == 0, (
+    "the mean force must be M g + M v²/(2 d)")
+assert sp.limit(in_bw, d, sp.oo) == 1, "over a very deep crouch the force must tend to body weight"
+
+# %% [markdown]
+# In body weights it depends only on $v^2/(g d)$: halve the crouch and the force above body
+# weight doubles. The engine's landing, read as a force platform would read it: from the
+# touchdown step on, integrate the vertical ground force, $\dot v = F/M - g$, until the
+# downward speed is gone; the CoM's drop over that time is $d$. The touchdown speed comes
+# from the flight, which is ballistic.
+
+# %%
+f_bw = sp.lambdify((v, d, g), in_bw)
+k_td = int(round(jump.t_touchdown / dt))
+last = air[-1]                                        # the last frame in the air
+v_td = m.com_velocity[last, 1] - 9.81 * (k_td * dt - m.times[last])
+vy, y = [v_td], [0.0]
+k = k_td
+while vy[-1] < 0 and k < sim.n_steps - 1:
+    vy.append(vy[-1] + (fy[k] / rig.mass - 9.81) * dt)
+    y.append(y[-1] + vy[-1] * dt)
+    k += 1
+vy, y = np.array(vy), np.array(y)
+k_stop = k
+depth = -y[-1]
+stop_time = (k_stop - k_td) * dt
+work_mean = np.sum(fy[k_td:k_stop] * -vy[1:] * dt) / depth   # (1/d) ∫ F dy
+time_mean = fy[k_td:k_stop].mean()
+peak_land = fy[k_td:].max()
+frames = (m.times > k_td * dt) & (m.times <= k_stop * dt)
+com_drop = m.com[last, 1] + m.com_velocity[last, 1] * (k_td * dt - m.times[last]) - 4.905 * (
+    k_td * dt - m.times[last]) ** 2 - m.com[frames, 1]
+mine = -np.interp(m.times[frames], k_td * dt + np.arange(len(y)) * dt, y)
+print(f"touchdown at {abs(v_td):.2f} m/s downward; the CoM stops {1000 * stop_time:.0f} ms "
+      f"later, {100 * depth:.1f} cm lower")
+print(f"mean force over the depth {work_mean / W:.1f} body weights (formula: "
+      f"{f_bw(abs(v_td), depth, 9.81):.1f}); mean over the time {time_mean / W:.1f}; peak "
+      f"{peak_land / W:.1f}, {1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown")
+assert np.abs(com_drop - mine).max() < 2e-3, (
+    "the force record, integrated, must give back the engine's CoM within 2 mm")
+assert abs(work_mean / W - f_bw(abs(v_td), depth, 9.81)) < 0.05 * work_mean / W, (
+    "the engine's mean force over the crouch must be the work-energy formula's")
+
+# %%
+ds = np.geomspace(0.01, 0.6, 100)
+fig, ax = plt.subplots(figsize=(6.5, 3.4))
+ax.loglog(ds, f_bw(abs(v_td), ds, 9.81), color="C1",
+          label=f"mean force, v = {abs(v_td):.2f} m/s")
+ax.plot([depth], [work_mean / W], "s", mfc="none", color="C3", label="engine: mean over d")
+ax.plot([depth], [peak_land / W], "v", mfc="none", color="C3", label="engine: peak")
+ax.axhspan(people.peak_force[0], people.peak_force[1], color="C2", alpha=0.15,
+           label="people's push, 2-3 (Linthorne 2001)")
+ax.set_xlabel("crouch depth d (m)")
+ax.set_ylabel("ground force (body weights)")
+ax.legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+table = " | ".join(f"{dd:.2f} m: {f_bw(abs(v_td), dd, 9.81):.1f}" for dd in (0.05, 0.1, 0.2, 0.4))
+print(f"mean force in body weights at this touchdown speed, by crouch depth: {table}")
+assert f_bw(abs(v_td), 0.4, 9.81) < people.peak_force[1], (
+    "a 0.4 m crouch should stop this landing within people's push forces")
+
+# %% [markdown]
+# The engine's character stops within a few centimetres: its feet meet a stiff floor, the
+# PD holds the legs near their set point and the absorbing crouch of the set points starts
+# only as the feet touch, too late for the first impact. That costs forces far beyond a
+# person's. The peak comes in the first milliseconds, when the feet and shanks are stopped
+# by the floor before the rest of the body has slowed.
+#
+# **A leg spring.** The simplest model of a landing is a body on a massless spring leg of
+# stiffness $k$: $M\ddot x = M g - k x$, with $x$ the compression from touchdown. It stops
+# at $d = x_s + \sqrt{x_s^2 + M v^2 / k}$ ($x_s = Mg/k$), its peak force is $k d$ and its mean
+# over the depth $k d / 2$, which is the formula above (`jumplab.widgets.landing.
+# spring_landing`). People's legs in hopping and running are 7-16 kN/m stiff (Farley &
+# Gonzalez 1996, *J. Biomech.* 29, 181). The engine's landing, read as a spring, is stiffer:
+
+# %%
+from jumplab.widgets.landing import LEG_STIFFNESS_HOPPING, LegSpringPanel, spring_landing
+
+k_engine = peak_land / depth
+as_spring = spring_landing(k_engine, rig.mass, abs(v_td))
+print(f"the engine's landing as a spring: k = peak / d = {k_engine / 1e3:.0f} kN/m, "
+      f"{k_engine / LEG_STIFFNESS_HOPPING[1]:.0f} times a hopping person's stiffest legs")
+print(f"that spring stops the body in {1000 * as_spring.stop_time:.0f} ms over "
+      f"{100 * as_spring.depth:.1f} cm (engine: {1000 * stop_time:.0f} ms, {100 * depth:.1f} cm)")
+assert k_engine > LEG_STIFFNESS_HOPPING[1], (
+    "the engine's landing should be stiffer than people's hopping legs")
+assert np.isclose(as_spring.peak_force, k_engine * as_spring.depth), "a spring's peak is k d"
+
+leg = LegSpringPanel(mass=rig.mass, speed=round(abs(v_td), 2), stiffness=10.0,
+                     measured={"depth": depth, "mean": work_mean / W, "peak": peak_land / W})
+leg.widget
+
+# %%
+assert abs(leg.result["mean_bw"] - leg.result["formula_bw"]) < 1e-9, (
+    "the spring's mean force over its depth must be the work-energy formula's")
+leg.set(stiffness=500.0)
+stiff = dict(leg.result)
+leg.set(stiffness=10.0)
+assert stiff["depth"] < leg.result["depth"] and stiff["peak_bw"] > leg.result["peak_bw"], (
+    "a stiffer leg should stop the body over a shorter depth with a larger force")
+
+# %% [markdown] tags=["exercise"]
+# ### Exercise 13.2: Predict, then move the slider
+#
+# The panel above starts with a leg of 10 kN/m at the engine's touchdown speed. Before you touch it: at the same speed, a leg four times stiffer (40 kN/m). What happens to the peak ground force: about the `"same"`, `"double"` or `"quadruple"`? Write your prediction; the check moves the stiffness slider to 10 and then 40 kN/m and compares the peaks the panel shows.
+
+# %% tags=["answer"]
+answer_13_2 = ...  # "same", "double" or "quadruple"
+check("13.2", answer_13_2, panel=leg)
+
+# %% tags=["solution"]
+from jumplab.widgets.landing import LegSpringPanel
+
+leg = LegSpringPanel(mass=70.0, speed=2.1, stiffness=10.0)
+
+# %% tags=["solution"]
+answer_13_2 = "double"   # ½ k d² ≈ ½ M v²: d = v sqrt(M/k), so the peak k d = v sqrt(k M)
+result = check("13.2", answer_13_2, panel=leg)
+assert result.correct, result
+result
+
+# %% [markdown]
+# ## 6. Three methods side by side
+#
+# The seed's torque and energy methods plan kinematically; `jl.simulate` runs their plans in
+# the engine from the windup pose at rest, the PD tracking the planned angles (notebook 12).
+# The physics method's jump is already a simulation (it crouches in the engine too). The
+# same three targets, judged by the engine: the simulated landing error, the largest
+# vertical ground force in the push and in the landing, whether the body fell or ended
+# balanced, and how long the push lasted (to the engine's takeoff).
+
+# %%
+def engine_numbers(method, x):
+    if method == "physics":
+        j = jumps[x]
+        s = j.options["simulation"]
+        return {"error": j.landing_error, "push": push_peak(j), "land": landing_peak(j),
+                "fell": s.fell, "balanced": j.balanced, "push_time": j.t_thrust}
+    j = jl.plan_jump(rig, (x, 0.0), method=method, n_samples=256)
+    s = jl.simulate(j)
+    ts = steps(s)
+    off = np.inf if s.takeoff_time is None else s.takeoff_time
+    on = np.inf if s.touchdown_time is None else s.touchdown_time
+    land = s.step_grf[ts >= on, 1]
+    return {"error": s.landing_error, "push": s.step_grf[ts < off, 1].max() / W,
+            "land": land.max() / W if land.size else np.nan, "fell": s.fell,
+            "balanced": s.balanced,
+            "push_time": np.nan if s.takeoff_time is None else off - ts[0]}
+
+
+methods = ("torque", "energy", "physics")
+numbers = {(meth, x): engine_numbers(meth, x) for meth in methods for x in targets}
+rows = ["| target | method | simulated landing error | peak force: push | peak force: landing | "
+        "fell | balanced | push |", "|---|---|---|---|---|---|---|---|"]
+for x in targets:
+    for meth in methods:
+        r = numbers[meth, x]
+        rows.append(f"| {x:.2f} m | {meth} | {100 * r['error']:.1f} cm | {r['push']:.1f} BW | "
+                    f"{r['land']:.1f} BW | {r['fell']} | {r['balanced']} | "
+                    f"{r['push_time']:.3f} s |")
+display(Markdown("\n".join(rows)))
+
+fig, ax = plt.subplots(1, 3, figsize=(10, 3))
+width = 0.25
+for i, meth in enumerate(methods):
+    pos = np.arange(len(targets)) + (i - 1) * width
+    for a, key, scale in ((ax[0], "error", 100), (ax[1], "push", 1), (ax[2], "land", 1)):
+        a.bar(pos, [scale * numbers[meth, x][key] for x in targets], width, label=meth)
+for a, label in zip(ax, ("simulated landing error (cm)", "peak force in the push (BW)",
+                         "peak force in the landing (BW)"), strict=True):
+    a.set_xticks(np.arange(len(targets)), [f"{x:.2f} m" for x in targets])
+    a.set_yscale("log")
+    a.set_ylabel(label)
+ax[1].axhspan(people.peak_force[0], people.peak_force[1], color="C2", alpha=0.2)
+ax[0].legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+for x in (0.5, 0.75):
+    assert numbers["physics", x]["error"] < 0.01, (
+        f"the physics method should land within 1 cm at {x} m in the engine")
+for meth in ("torque", "energy"):
+    for x in targets:
+        assert numbers[meth, x]["error"] > 0.1, (
+            f"the {meth} method's plan, simulated, should miss the {x} m target by decimetres")
+for x in targets:
+    assert numbers["physics", x]["push"] < numbers["torque", x]["push"], (
+        "the physics method's push should be softer than the torque method's springs")
+
+# %%
+worst = targets[-1]
+r = numbers["physics", worst]
+display(Markdown(
+    f"Inside its reach the physics method lands within a centimetre at 0.5 and 0.75 m, where "
+    f"the seed's plans, replayed in the engine, miss by "
+    f"{100 * min(numbers[q, x]['error'] for q in ('torque', 'energy') for x in targets):.0f} cm "
+    "or more and fall. "
+    + (f"At {worst:.2f} m ({worst / far[0]:.0%} of its reach) it misses by "
+       f"{100 * r['error']:.0f} cm{' and falls' if r['fell'] else ''}: the aim found no push "
+       "that lands there. " if r["error"] > 0.05 else
+       f"At {worst:.2f} m ({worst / far[0]:.0%} of its reach) it lands within "
+       f"{100 * r['error']:.0f} cm. ")
+    + f"Every method's push peaks above people's {people.peak_force[0]:.0f}-"
+    f"{people.peak_force[1]:.0f} body weights, the torque method's springs most; every "
+    "landing peaks far above it."))
+
+# %% [markdown]
+# ## 7. Replan the physics jump
+#
+# The slider replans `plan_jump(rig, (x, 0), method="physics")` when you release it; a
+# plan takes several seconds (the three targets above are cached). Beyond the reach the
+# planner refuses with the farthest point it can plan.
+
+# %%
+from jumplab.widgets.landing import ReplanPanel
+
+replan = ReplanPanel(rig, x=0.75, cache=jumps)
+replan.widget
+
+# %%
+assert replan.result["jump"] is jumps[0.75], "the panel should show the cached 0.75 m jump"
+replan.set(x=1.2)
+print(replan.result["message"])
+assert "refused" in replan.result["message"] and "farthest" in replan.result["message"], (
+    "a target beyond the reach should be refused, naming the farthest point")
+replan.set(x=0.75)
+assert np.isfinite(replan.result["landing_error"]), "back at 0.75 m the panel shows the jump"
+
+# %% [markdown] tags=["exercise"]
+# ### Exercise 13.3: Predict, then move the slider
+#
+# Before you move the panel above: when the target moves from 0.5 m to 0.75 m, does the physics method's push (from the end of the windup to the takeoff) get `"longer"` or `"shorter"`? Write your prediction; the check sets the slider to 0.5 m and then to 0.75 m and compares the push times the panel shows.
+
+# %% tags=["answer"]
+answer_13_3 = ...  # "longer" or "shorter"
+check("13.3", answer_13_3, panel=replan)
+
+# %% tags=["solution"]
+from jumplab.widgets.landing import ReplanPanel
+
+replan = ReplanPanel(jl.humanoid_2d(), x=0.75)
+
+# %% tags=["solution"]
+answer_13_3 = "longer"   # the farther jump starts from a deeper crouch and pushes longer
+result = check("13.3", answer_13_3, panel=replan)
+assert result.correct, result
+result
+
+# %% [markdown]
+# The measurements behind the answer:
+
+# %%
+rows = []
+for x in (0.5, 0.75):
+    j = jumps[x]
+    rows.append(f"{x:.2f} m: crouch pelvis at {j.windup.pelvis[1]:.3f} m, push "
+                f"{j.t_thrust:.3f} s, takeoff speed {np.linalg.norm(j.takeoff_velocity):.2f} m/s")
+print("\n".join(rows))
+assert jumps[0.75].t_thrust > jumps[0.5].t_thrust, "the farther jump should push longer"
+
+# %% [markdown]
+# ## Summary
+#
+# - The physics method's jump is an engine run: springs, PD actuators, gravity and the
+#   ground are its only forces, and it passes the Newton-Euler check up to the touchdown.
+#   The seed's stages stay visible, as a state machine that cannot skip a stage.
+# - It aims with the engine in the loop: fits over batches of short runs for the takeoff,
+#   then whole flights, a speed secant and an in-air correction of the legs. The landing as
+#   a function of one command is rough (the contacts), which is why the aim fits.
+# - Inside its reach it lands within a centimetre of the target in the engine (measured at
+#   0.5 and 0.75 m), where the seed's plans, simulated, miss by decimetres; near the edge of
+#   its reach it can miss badly, and its landings do not yet end balanced.
+# - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body
+#   within a few centimetres, so its landings peak at ten body weights and more; a leg spring
+#   as stiff as people's would sink decimetres and stay near 2-4 body weights.
+#
+# ## What to try next
+#
+# - Give the physics method another windup time (`t_windup=0.6`) and compare the push.
+# - Replan targets between 0.8 and 1.0 m with the slider: where does the aim stop landing?
+# - Back to [00 start here](00-start-here.ipynb) for the contents.
+#
+# ← previous: [12 True dynamics: the leg as a chain of rigid bodies](12-true-dynamics.ipynb)

@@ -284,6 +284,7 @@ fig, ax = plt.subplots(figsize=(6, 3))
 ax.semilogy(n_corr, 1000 * corr_err, "o-", label="landing error (mm)")
 ax.semilogy(n_corr, 1000 * corr_res, "s--", label="takeoff velocity residual (mm/s)")
 ax.set_xlabel("thrust corrections (Newton steps)")
+ax.set_xticks(n_corr)
 ax.legend(fontsize=7)
 plt.show()
 for n, e, r in zip(n_corr, corr_err, corr_res, strict=True):
@@ -408,8 +409,9 @@ ax.legend(fontsize=7)
 plt.show()
 print("naive errors (cm):", np.round(100 * naive, 1))
 print("single-pass errors (cm):", np.round(100 * one_pass, 1))
-print("single pass: takeoff speed / planned", np.round(speed_ratio, 3), "; steeper by (deg)",
-      np.round(steeper, 1), "; takeoff CoM ahead of the standing CoM (cm)",
+print("single pass, takeoff speed / planned:", np.round(speed_ratio, 3))
+print("single pass, takeoff steeper than planned by (deg):", np.round(steeper, 1))
+print("single pass, takeoff CoM ahead of the standing CoM (cm):",
       np.round(100 * np.array(ahead), 1))
 assert np.all(naive > 0.01), "the naive variant should always land long"
 assert np.abs(fixed).max() < 0.01, "the controller should land within 1 cm at every distance"
@@ -482,10 +484,12 @@ ax.legend(fontsize=7)
 plt.show()
 k_peak = int(np.argmax(sim.step_grf[:, 1]))
 t_peak = sim.motion.times[0] + k_peak * sim.timestep
-print(f"engine, push peak per engine step: {sim.step_grf[in_push, 1].max() / W:.0f} body weights "
-      "(the frames average each step with its neighbours)")
-print(f"the whole run's peak (Simulation.peak_grf_bw): {sim.peak_grf_bw:.0f} body weights at "
-      f"t = {t_peak:.3f} s; touchdown at {sim.touchdown_time:.3f} s")
+print(f"engine, push peak of any engine step: {sim.step_grf[in_push, 1].max() / W:.0f} body "
+      "weights (a one-step spike whose height the contact's stiffness sets; the frames average "
+      "over about a frame, as a force plate sampled at the frame rate would)")
+print(f"the whole run's peak (Simulation.peak_grf_bw): {sim.peak_grf_bw:.0f} body weights per "
+      f"step, {sim.peak_grf_frames_bw:.0f} over the frames, at t = {t_peak:.3f} s; touchdown at "
+      f"{sim.touchdown_time:.3f} s")
 assert push_sim < 0.75 * jump.t_thrust and peak_sim > 2 * peak_plan, (
     "in the engine the stiff springs should end the push sooner, with over twice the plan's force")
 assert np.linalg.norm(sim.takeoff_velocity) > np.linalg.norm(jump.takeoff_velocity), (

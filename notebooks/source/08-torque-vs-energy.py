@@ -48,8 +48,8 @@ from jumplab.widgets.derivation import derivation, equation_table
 # ## 1. The same targets, both methods
 #
 # Both methods correct their thrust by Newton steps until the plan lands on the target
-# (notebook 06), so the plan's own landing error is the solve's tolerance, below a
-# micrometre for either. What differs between them shows elsewhere, and the table
+# (notebook 06), so the plan's own landing error is the solve's tolerance, a few
+# micrometres at most for either. What differs between them shows elsewhere, and the table
 # measures it for each target and method:
 #
 # - **single pass**: the landing error with the thrust's corrections switched off
@@ -165,6 +165,8 @@ ax.set_ylabel("CoM y (m)")
 ax.set_ylim(-0.05, 2.3)
 ax.set_title("target (0.8, 0): the plans, their single passes and the engine")
 plt.show()
+assert max(torque.landing_error, energy.landing_error) < 1e-6, (
+    "both plans to (0.8, 0) should land within a micrometre")
 
 # %% [markdown] tags=["exercise"]
 # ### Exercise 08.1: Which landed closer?
@@ -203,7 +205,7 @@ result
 
 # %% [markdown]
 # Whichever landed closer and by whatever ratio, both errors are below a micrometre
-# (the table): the answer says where two Newton solves stopped, not which method aims
+# (the table's 0.8 m rows): the answer says where two Newton solves stopped, not which method aims
 # better. The single pass and the engine columns are the comparison.
 
 # %% [markdown]
@@ -367,9 +369,10 @@ for t in budget_targets:
         eta[t, "torque", "contacts"] < 0), (
         "in the engine the torque method's actuators and contacts should take work from its "
         "springs, leaving under half for the body")
-    assert eta[t, "energy, seed's budget"] > 1 and eta[t, "energy, seed's budget", "actuators"] > 0, (
+    seed_b, full_b = "energy, seed's budget", "energy, fuller budget"
+    assert eta[t, seed_b] > 1 and eta[t, seed_b, "actuators"] > 0, (
         "under the seed's budget the actuators should add to the springs' work")
-    assert eta[t, "energy, fuller budget"] < 1 and eta[t, "energy, fuller budget", "actuators"] < 0, (
+    assert eta[t, full_b] < 1 and eta[t, full_b, "actuators"] < 0, (
         "under the fuller budget the springs should do more work than the body gains, the "
         "actuators taking some")
 res_torque = max(abs(push_residue[t, "torque"]) for t in budget_targets)
@@ -549,6 +552,7 @@ ys = np.linspace(-0.3, 0.3, 5)
 maps = {(m, k): np.full((len(ys), len(xs)), np.nan)
         for m in ("torque", "energy") for k in ("single pass", "engine")}
 fell = {m: np.zeros((len(ys), len(xs)), bool) for m in ("torque", "energy")}
+planned_max = 0.0
 for m in ("torque", "energy"):
     for i, y in enumerate(ys):
         for j, x in enumerate(xs):
@@ -559,6 +563,7 @@ for m in ("torque", "energy"):
             except jl.JumpLabError:
                 continue
             sim = jl.simulate(jj)
+            planned_max = max(planned_max, jj.landing_error)
             maps[m, "single pass"][i, j] = single.landing_error
             maps[m, "engine"][i, j] = sim.landing_error
             fell[m][i, j] = sim.fell
@@ -601,8 +606,12 @@ e_flat = maps["energy", "single pass"][flat]
 t_flat = maps["torque", "single pass"][flat]
 assert np.all(np.diff(e_flat[np.isfinite(e_flat)]) > 0), (
     "on the flat the energy method's single pass should miss more the farther the target")
-assert 0 < np.nanargmin(t_flat) < np.isfinite(t_flat).sum() - 1, (
+t_fin = t_flat[np.isfinite(t_flat)]
+assert 0 < np.argmin(t_fin) < len(t_fin) - 1, (
     "on the flat the torque method's single pass should miss least in the middle of the range")
+print(f"the corrected plans behind the engine map: largest landing error "
+      f"{1e6 * planned_max:.1f} µm")
+assert planned_max < 5e-5, "every corrected plan of the grid should land within 50 µm"
 
 # %% [markdown]
 # Over the whole grid the maps tell the same story as section 1. The single pass misses
@@ -610,7 +619,7 @@ assert 0 < np.nanargmin(t_flat) < np.isfinite(t_flat).sum() - 1, (
 # for the energy method, the more the farther the target (printed for the flat row). In
 # the engine both miss by far more everywhere; the crosses and the printed shares say how
 # often the simulated body fell. The corrected plans, not mapped, land within
-# micrometres on every reachable target.
+# micrometres of every reachable target (printed: the largest).
 
 # %% [markdown]
 # ## 5. One target, both jumps

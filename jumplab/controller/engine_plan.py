@@ -109,8 +109,9 @@ SECANT_STEP = 0.04
 FLIGHT_PROBE = (-0.25, 0.25)
 #: Batches of the in-air correction at most.
 FLIGHT_ROUNDS = 3
-#: Landing metres one radian of touchdown pitch beyond the tolerance is worth in the choice.
-PITCH_WEIGHT = 0.1
+#: Landing metres one radian of touchdown pitch beyond the tolerance is worth in the choice
+#: (a trunk pitched 0.3 rad at touchdown topples the landing: as bad as a 0.3 m miss).
+PITCH_WEIGHT = 1.0
 #: Delay after the set point's push ends before the legs come forward, s.
 SWING_DELAY = 0.05
 #: Share of the CoM's kinetic energy the segments carry relative to the CoM at takeoff when

@@ -90,9 +90,11 @@ def flight_pose(rig, hip: float = 0.45, knee: float = 0.6, ankle: float = 0.15,
     return np.clip(q, rig.limits[:, 0], rig.limits[:, 1])
 
 
-#: Extra reach of the feet ahead of the CoM at touchdown beyond the capture point, m (the
-#: trunk still leans forward from the push when the feet touch).
-CAPTURE_MARGIN = 0.15
+#: Extra reach of the feet ahead of the CoM at touchdown beyond the capture point, m. The
+#: capture point is where an inverted pendulum's CoM comes to rest over its feet: feet placed
+#: beyond it throw the body back (with 0.15 m, none of the benchmark's 8 quick targets ended
+#: standing and all fell; with 0, 3 of 8 stood and 5 fell).
+CAPTURE_MARGIN = 0.0
 #: Horizontal speed (m/s) from which the whole margin applies (a slower jump gets its share:
 #: a vertical jump lands with the feet under the CoM).
 CAPTURE_SPEED = 1.0

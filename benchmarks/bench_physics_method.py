@@ -11,7 +11,10 @@ use that much friction.
 
 The peak ground force is given for the push (from SETTLE after the start, when the feet have
 settled on the floor, to takeoff), for the landing, and for the whole run (the Simulation's
-``peak_grf_bw``, which includes the first contact's spike).
+``peak_grf_bw``, which includes the first contact's spike), each from the engine's steps
+(impact spikes one or two steps wide, set by the contact's stiffness, included) and from the
+frames (``Simulation.grf``, the force averaged over about a frame, as a force plate at the
+frame rate reads it).
 Human reference for the peak ground force: about 2-3 body weights in a standing jump's push
 (Linthorne 2001, Am. J. Phys. 69, 1198), and several body weights more in a stiff landing.
 """
@@ -54,6 +57,7 @@ def run(quick: bool = False) -> str:
     ep.plan_physics(rig, (0.3, 0.0))                    # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
+    push_f, land_f = [], []
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -79,6 +83,12 @@ def run(quick: bool = False) -> str:
         weight = rig.mass * 9.81
         push.append(float(sim.step_grf[k0:k_off, 1].max() / weight))
         land.append(float(sim.step_grf[k_td:, 1].max() / weight))
+        # the same over the frames (the force averaged over about a frame: no impact spikes)
+        fr = sim.motion.times
+        f_off, f_td = np.searchsorted(fr, jump.t_takeoff), np.searchsorted(fr, jump.t_touchdown)
+        f0 = np.searchsorted(fr, SETTLE)
+        push_f.append(float(sim.grf[f0:max(f_off, f0 + 1), 1].max() / weight))
+        land_f.append(float(sim.grf[f_td:, 1].max() / weight) if f_td < fr.size else np.nan)
         if quick:
             rows.append([f"({tgt[0]:.2f}, {tgt[1]:.2f})", f"{jump.landing_error * 100:.1f}",
                          str(jump.balanced), str(rep.ok), f"{sim.energy.relative_residual:.3f}",
@@ -98,6 +108,8 @@ def run(quick: bool = False) -> str:
         ["peak ground force in the push, median (body weights)", _pct(push, 50),
          "people about 2-3"],
         ["peak ground force of the landing, median (body weights)", _pct(land, 50), ""],
+        ["the same over the frames, push / landing, median (body weights)",
+         f"{_pct(push_f, 50):.2f} / {_pct(land_f, 50):.2f}", "without impact spikes"],
         ["peak ground force of the whole run, median (body weights)", _pct(peak, 50),
          "incl. the first contact"],
         ["planning time median (s)", med, "<= 1"],

@@ -571,8 +571,8 @@ def until_touchdown(sim: Any) -> Any:
     flight, which :func:`jumplab.check_physics` judges apart from the landing.
 
     It ends sooner if a body part other than the feet reaches the floor first
-    (``sim.fell_time``): only the feet touch the engine's floor, so from there on the body
-    would pass through it. Without either, the whole motion.
+    (``sim.fell_time``): a fall is a string of impacts on the limbs that the frames'
+    differences blur. Without either, the whole motion.
     """
     from .motion import Motion
 

@@ -566,10 +566,13 @@ for m, r in plan_reports.items():
 # %% [markdown]
 # The engine's runs obey the floor by construction. `jl.check_physics` on a simulated
 # motion, from the windup pose to the first touchdown (`jumplab.figures.until_touchdown`),
-# finds no fault. We stop there: the landing is a separate story, and only the feet touch
-# the engine's floor (its `body_contact` option is off), so a body part that reaches the floor
-# would sink through it; the cut comes at that frame if it is sooner (`sim.fell_time`). Below, the plans' ghosts beside the engine's, then the vertical
-# ground force and the centre of pressure against the feet of each plan and its tracked run
+# finds no fault. We stop there: the landing is a separate story. Every limb of the engine's
+# body meets its floor (its `body_contact` option is on), so a body that falls lands on its
+# back, knees or head instead of sinking through; but such a fall is a string of impacts that
+# the frames' differences blur (a knee striking the floor inside one frame reads as a slide
+# beyond the friction cone), so the cut comes at the fall if it is sooner (`sim.fell_time`).
+# Below, the plans' ghosts beside the engine's, then the vertical ground force and the centre
+# of pressure against the feet of each plan and its tracked run
 # (`jumplab.physics.plots.plot_physics`).
 
 # %%
@@ -580,7 +583,7 @@ from jumplab.viz import draw_ghosts, make_scene
 from jumplab.viz.gizmos import draw_target
 from jumplab.viz.view import draw_ground, world_box
 
-assert not EngineOptions().body_contact, "only the feet should touch the engine's floor"
+assert EngineOptions().body_contact, "every limb should meet the engine's floor"
 assert EngineOptions().friction == 0.8, "the engine's floor should have friction 0.8"
 
 

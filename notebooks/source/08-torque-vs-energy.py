@@ -587,8 +587,8 @@ for m in ("torque", "energy"):
     ok = np.isfinite(maps[m, "engine"])
     print(f"{m}: reaches {ok.mean():.0%} of the grid; median landing error, single pass "
           f"{100 * np.nanmedian(maps[m, 'single pass']):.1f} cm, engine "
-          f"{100 * np.nanmedian(maps[m, 'engine']):.0f} cm; the simulated body fell on "
-          f"{fell[m][ok].mean():.0%} of them")
+          f"{100 * np.nanmedian(maps[m, 'engine']):.0f} cm;")
+    print(f"  the simulated body fell on {fell[m][ok].mean():.0%} of them")
 assert np.isfinite(maps["energy", "engine"]).any(), (
     "the energy method should reach some of the map's targets")
 for m in ("torque", "energy"):

@@ -59,18 +59,14 @@ from ..errors import JumpLabError, UnreachableTargetError
 from ..stages import Stage, advance
 from . import engine_aim as ea
 from . import engine_thrust as et
+from .path import DEFAULT_APEX_HEIGHT, VERTICAL_RADIUS, vertical_apex
 
 __all__ = ["plan_physics", "farthest_physics", "DEFAULT_APEX_HEIGHT", "DEFAULT_T_WINDUP",
            "VERTICAL_RADIUS", "LANDING_TOLERANCE", "CORRECTIONS", "EngineThrust", "EngineLanding",
            "EngineFlight"]
 
-#: CoM apex above takeoff of a vertical jump when neither t_air nor apex_height is given, m
-#: (a standing vertical jump of people is 0.25-0.55 m of CoM rise).
-DEFAULT_APEX_HEIGHT = 0.3
 #: Windup time of the physics method when none is given, s.
 DEFAULT_T_WINDUP = 0.4
-#: A target closer than this (m, on the ground plane) to the start centroid is a vertical jump.
-VERTICAL_RADIUS = 0.02
 #: Largest target height (m, either way) taken as the engine's flat floor at y = 0.
 GROUND_TOLERANCE = 1e-3
 #: Simulated landing error (m) below which the aim is not corrected.
@@ -764,10 +760,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     stage = Stage.PATH_ESTIMATION
     visited = [stage]
     start = model.start_centroid.copy()
-    flat = np.delete(tgt - start, 1)
-    vertical = float(np.linalg.norm(flat)) < VERTICAL_RADIUS
-    if vertical and t_air is None and apex_height is None:
-        apex_height = DEFAULT_APEX_HEIGHT
+    apex_height = vertical_apex(start, tgt, t_air, apex_height)
     if apex_height is not None and float(apex_height) > 3.0:
         raise JumpLabError(f"apex_height must be at most 3 m, got {apex_height!r}")
     path, air, offset = _planned_path(model, tgt, t_air, apex_height, tw, g)

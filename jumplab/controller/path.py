@@ -34,7 +34,33 @@ __all__ = [
     "check_positive",
     "MIN_AIR_TIME",
     "DESCENT_SPEED",
+    "DEFAULT_APEX_HEIGHT",
+    "VERTICAL_RADIUS",
+    "vertical_apex",
 ]
+
+#: CoM apex above takeoff of a vertical jump when neither t_air nor apex_height is given, m
+#: (a standing vertical jump of people is 0.25-0.55 m of CoM rise).
+DEFAULT_APEX_HEIGHT = 0.3
+#: A target closer than this (m, on the ground plane) to the start centroid is a vertical jump.
+VERTICAL_RADIUS = 0.02
+
+
+def vertical_apex(start, target, t_air=None, apex_height=None):
+    """The apex height to plan by: ``apex_height`` as given, or, for a target within
+    :data:`VERTICAL_RADIUS` of the ``start`` centroid on the ground plane (a vertical jump,
+    whose least-speed air time would be a hop of a few centimetres) with neither ``t_air``
+    nor ``apex_height`` given, :data:`DEFAULT_APEX_HEIGHT`. Points (dim,), y up.
+
+    >>> vertical_apex([0.0, 0.0], [0.01, 0.0]), vertical_apex([0.0, 0.0], [0.5, 0.0])
+    (0.3, None)
+    >>> vertical_apex([0.0, 0.0], [0.0, 0.0], t_air=0.4) is None
+    True
+    """
+    if t_air is not None or apex_height is not None:
+        return apex_height
+    flat = np.delete(np.asarray(target, dtype=float) - np.asarray(start, dtype=float), 1)
+    return DEFAULT_APEX_HEIGHT if float(np.linalg.norm(flat)) < VERTICAL_RADIUS else None
 
 #: Least vertical speed, m/s, of the CoM's descent at touchdown (see
 #: :meth:`PathEstimate.air_time_from`).

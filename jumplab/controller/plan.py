@@ -25,7 +25,7 @@ from . import landing as ld
 from . import windup as wu
 from .budget import EnergyBudget
 from .model import method_rig, rig_model, support_centroid
-from .path import PathEstimate, check_positive, check_vector, estimate_path
+from .path import PathEstimate, check_positive, check_vector, estimate_path, vertical_apex
 from .reach import check_reach, farthest_reachable, max_takeoff_speed
 from .thrust import ThrustResult, solve_thrust
 
@@ -281,7 +281,10 @@ def plan_jump(
         ``"physics"``: :func:`~.engine_plan.plan_physics` (``form``, ``inertia`` and
         ``energy_budget`` do not apply).
     t_air : float, optional
-        Air time, s. Default: the least-speed air time t*.
+        Air time, s. Default: the least-speed air time t*; for a target within
+        :data:`~.path.VERTICAL_RADIUS` of the start (a vertical jump, whose t* would be a hop
+        of a few centimetres) the air time of an apex :data:`~.path.DEFAULT_APEX_HEIGHT`
+        (0.3 m) up.
     apex_height : float, optional
         CoM apex above the takeoff CoM, m (instead of ``t_air``).
     t_windup : float, optional
@@ -371,6 +374,8 @@ def plan_jump(
     # ---------------------------------------------------------------- 1. path estimation
     stage = Stage.PATH_ESTIMATION
     visited = [stage]
+    # a target at the start point is a vertical jump, planned by its apex height
+    apex_height = vertical_apex(model.start_centroid, local, t_air, apex_height)
     path = estimate_path(model.standing_com, local, model.landing_offset, t_air=t_air,
                          apex_height=apex_height, t_windup=tw, initial_velocity=vi, g=g)
     v_max = max_takeoff_speed(model, method, budget=energy_budget, g=g, **opts)

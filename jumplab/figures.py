@@ -121,8 +121,11 @@ class Context:
 
     @functools.cached_property
     def comparison(self) -> dict[str, dict[str, np.ndarray]]:
-        """Per method: landing error (m), windup depth (m) and elastic energy (J) per target
-        (NaN where the target cannot be planned, e.g. out of reach)."""
+        """Per method and target: landing error (m), windup depth (m) and elastic energy (J)
+        of the plan, the landing error of the seed's single pass (``thrust_corrections=0``)
+        and of the plan simulated in the engine (``jl.simulate``, tracked; targets on the
+        floor only, the engine has no platforms). NaN where there is no value (a target out
+        of reach)."""
         from . import rigs
 
         rig = rigs.humanoid_2d()
@@ -135,13 +138,25 @@ class Context:
                 try:
                     j = plan(rig, t, method=method, seed=0, n_samples=FIGURE_SAMPLES)
                 except (UnreachableTargetError, JumpLabError):
-                    rows.append((np.nan, np.nan, np.nan))
+                    rows.append((np.nan,) * 5)
                     continue
+                try:
+                    single = float(plan(rig, t, method=method, seed=0, n_samples=FIGURE_SAMPLES,
+                                        thrust_corrections=0).landing_error)
+                except (UnreachableTargetError, JumpLabError):
+                    single = np.nan
+                simulated = np.nan
+                if abs(t[1]) < 1e-9:
+                    from .physics import simulate
+
+                    simulated = float(simulate(j).landing_error)
                 rows.append((float(j.landing_error), windup_depth(j.motion),
-                             float(j.budget.elastic)))
+                             float(j.budget.elastic), single, simulated))
             arr = np.array(rows, dtype=float)
             out[method] = {"landing_error": arr[:, 0], "windup_depth": arr[:, 1],
-                           "elastic": arr[:, 2], "targets": np.array(targets, dtype=float)}
+                           "elastic": arr[:, 2], "single_pass_error": arr[:, 3],
+                           "simulated_error": arr[:, 4],
+                           "targets": np.array(targets, dtype=float)}
         return out
 
 
@@ -507,10 +522,39 @@ _CMP_NB = "notebooks/08-torque-vs-energy.ipynb"
 
 
 @figure("compare_landing_error", "comparison", "landing error of the torque and energy "
-        "methods over a few targets", _CMP_NB)
+        "methods over a few targets: the seed's single pass and the plan simulated in the "
+        "engine (the corrected plans land within micrometres)", _CMP_NB)
 def _cmp_landing(ctx: Context, stem: Path, fmt: str) -> Path:
-    return _comparison_plot(ctx, stem, fmt, "landing_error", "landing error (cm)",
-                            "Landing error: torque vs energy method", 100.0)
+    from .viz.mpl import new_figure
+
+    data = ctx.comparison
+    fig = new_figure((760, 380))
+    labels = [f"({t[0]:g}, {t[1]:g})" for t in data[METHODS[0]]["targets"]]
+    x = np.arange(len(labels))
+    width = 0.38
+    panels = (("single_pass_error", "single pass (no Newton correction)"),
+              ("simulated_error", "the corrected plan in the engine"))
+    for p, (key, title) in enumerate(panels):
+        ax = fig.add_axes((0.08 + 0.49 * p, 0.17, 0.41, 0.72))
+        for k, method in enumerate(METHODS):
+            vals = data[method][key] * 100.0
+            ax.bar(x + (k - 0.5) * width, np.nan_to_num(vals), width, label=method,
+                   color=METHOD_COLOURS[method])
+            for xi, v in zip(x, vals, strict=True):
+                if not np.isfinite(v):
+                    note = "no\nplan" if not np.isfinite(data[method]["landing_error"][xi]) \
+                        else "off the\nfloor"
+                    ax.text(xi + (k - 0.5) * width, 0, note, ha="center", fontsize=6)
+        worst = max(float(np.nanmax(data[m]["landing_error"])) for m in METHODS)
+        ax.set_xticks(x, labels, fontsize=7)
+        ax.set_xlabel("target (x, y) in metres", fontsize=8)
+        ax.set_ylabel("landing error (cm)", fontsize=8)
+        ax.set_title(title, fontsize=9)
+        if p == 0:
+            ax.legend(frameon=False, fontsize=8)
+            ax.text(0.02, 0.97, f"the corrected plans: at most {worst * 1e6:.2g} µm",
+                    transform=ax.transAxes, va="top", fontsize=7)
+    return _save(fig, stem, fmt)
 
 
 @figure("compare_windup_depth", "comparison", "how deep each method crouches (pelvis drop in "

@@ -128,3 +128,14 @@ def test_summary_and_the_landing_peak_force(jump):
     assert jump.landed.peak_force > 1.0
     text = jump.summary()
     assert "physics" in text and "body weights" in text and "nan" not in text
+
+
+def test_the_aim_records_every_flight_it_simulated(jump):
+    trace = jump.thrust.aim_trace
+    assert len(trace) >= 1
+    assert {p for p, _, _ in trace} <= {"takeoff aim", "speed secant", "in-air"}
+    assert trace[0][0] == "takeoff aim"
+    errors = np.array([e for _, e, _ in trace])
+    assert np.all(np.isfinite(errors)) and np.all(errors >= 0)
+    # the jump is the best flight's run again (the engine is deterministic)
+    assert errors.min() == pytest.approx(jump.landing_error, abs=0.01)

@@ -140,6 +140,10 @@ class EngineThrust:
         Aims again on the simulated landing.
     pelvis0 : ndarray, shape (dim,)
     lean : float
+    aim_trace : tuple of (str, float, float)
+        Every whole flight the aim simulated, in order: the phase (``"takeoff aim"``,
+        ``"speed secant"``, ``"in-air"``), its landing error (m) and its trunk pitch at
+        touchdown (rad). How the aim converges, flight by flight.
     """
 
     commands: np.ndarray
@@ -154,6 +158,7 @@ class EngineThrust:
     pelvis0: np.ndarray
     lean: float
     method: str = "physics"
+    aim_trace: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -380,7 +385,8 @@ class _Shot:
     state_sw: np.ndarray = None
 
 
-def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None) -> list:
+def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None, *,
+           trace=None, phase: str = "") -> list:
     """Simulate candidates ``cmds`` (B, 3) from rest to touchdown (legs forward
     :data:`SWING_DELAY` after the set point's push ends). Returns one :class:`_Shot` or None
     per candidate."""
@@ -426,6 +432,8 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None)
         out.append(_Shot(cmds[i].copy(), float(times[k_off]), np.array(c_off),
                          np.array(v_off), k, landing, state.copy(), float(pose[2]),
                          float(np.linalg.norm(miss)), k_sw=k_sw, state_sw=state_sw.copy()))
+    if trace is not None:
+        trace.extend((phase, sh.error, sh.pitch) for sh in out if sh is not None)
     return out
 
 
@@ -493,7 +501,8 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
     return best[0], best[1], best[2], runs, rnd, seen
 
 
-def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air, offset):
+def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air, offset,
+                 trace=None):
     """Aim on the takeoff state, simulate the whole flight, move the aim point by the miss
     and the spin by the touchdown pitch's error, and aim again (module docstring).
     Returns (best shot, runs, rounds, touchdown pose)."""
@@ -520,7 +529,8 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
         if u_new is None:
             break
         u = u_new
-        shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air)[0]
+        shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
+                      trace=trace, phase="takeoff aim")[0]
         runs += 1
         if shot is None:
             break
@@ -540,17 +550,18 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
         spin = float(np.clip(l_pred - (shot.pitch - PITCH_WANT) * inertia / max(t_fly, 0.1),
                              *SPIN_RANGE))
     if best is not None and best.error >= LANDING_TOLERANCE:
-        best, r = _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air)
+        best, r = _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air,
+                                trace)
         runs += r
         rounds += 1
     if best is not None and best.error >= 0.3 * LANDING_TOLERANCE:
-        best, air, r = _aim_flight(runner, model, times, tw, crouch, best, tgt, air)
+        best, air, r = _aim_flight(runner, model, times, tw, crouch, best, tgt, air, trace)
         runs += r
         rounds += 1
     return best, runs, rounds, air
 
 
-def _aim_flight(runner, model, times, tw, crouch, best, tgt, air):
+def _aim_flight(runner, model, times, tw, crouch, best, tgt, air, trace=None):
     """The in-air correction: the legs' reach in the air sets where the feet come down. From
     the engine state where the legs start forward (shared by every candidate), touchdown
     poses with more or less hip flexion are simulated to touchdown (a contact-free flight,
@@ -572,7 +583,8 @@ def _aim_flight(runner, model, times, tw, crouch, best, tgt, air):
         batch = [float(np.clip(h, lo, hi)) for h in batch]
         airs = np.array([et.flight_pose(rig, hip=h, knee=0.3 + 0.5 * h) for h in batch])
         cmds = np.repeat(best.commands[None], len(batch), axis=0)
-        shots = _shots(runner, model, None, times, crouch, tw, cmds, tgt, airs, start=start)
+        shots = _shots(runner, model, None, times, crouch, tw, cmds, tgt, airs, start=start,
+                       trace=trace, phase="in-air")
         runs += len(batch)
         for h, a, sh in zip(batch, airs, shots, strict=True):
             if sh is None:
@@ -594,7 +606,7 @@ def _aim_flight(runner, model, times, tw, crouch, best, tgt, air):
     return best, best_air, runs
 
 
-def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air):
+def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air, trace=None):
     """Last correction on the simulated landing: the speed command alone, a batch of three
     shots around the best one, the landing distance fitted linearly and solved, one shot."""
     u = best.commands
@@ -602,7 +614,8 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air):
     cands = np.repeat(u[None], 3, axis=0)
     cands[:, 1] = u[1] * np.array([1.0 - SECANT_STEP, 1.0, 1.0 + SECANT_STEP])
     cands[1, 1] = u[1] * (1.0 + 0.5 * SECANT_STEP)
-    shots = _shots(runner, model, state0, times, crouch, tw, cands, tgt, air)
+    shots = _shots(runner, model, state0, times, crouch, tw, cands, tgt, air, trace=trace,
+                   phase="speed secant")
     pts = [(float(u[1]), float((best.landing - tgt) @ direction))]
     for c, sh in zip(cands, shots, strict=True):
         if sh is not None:
@@ -616,7 +629,8 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air):
         if slope > 1e-3:
             c = u.copy()
             c[1] = float(np.clip(-icpt / slope, 0.8 * p[:, 0].min(), 1.2 * p[:, 0].max()))
-            sh = _shots(runner, model, state0, times, crouch, tw, c[None], tgt, air)[0]
+            sh = _shots(runner, model, state0, times, crouch, tw, c[None], tgt, air,
+                        trace=trace, phase="speed secant")[0]
             runs += 1
             if sh is not None and sh.error < best.error and \
                     abs(sh.pitch - PITCH_WANT) < 2 * PITCH_TOLERANCE:
@@ -807,8 +821,9 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     # ------------------------------------------------------------ 4. in-air
     stage = advance(stage, Stage.IN_AIR)
     visited.append(stage)
+    trace: list = []
     best, runs, rounds, air = _aim_landing(runner, model, state0, times, crouch, tw, u0,
-                                           tgt, path, g, air, offset)
+                                           tgt, path, g, air, offset, trace)
     if best is None:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")
@@ -841,7 +856,8 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         commands=aim_r.commands.copy(), spin=float(aim_r.spin), t_thrust=float(t_off - tw),
         takeoff_com=c_off, takeoff_velocity=np.asarray(v_off, float), iterations=iterations,
         runs=runs, residual=aim_r.residual, corrections=corrections,
-        pelvis0=win.pelvis.copy(), lean=float(win.lean))
+        pelvis0=win.pelvis.copy(), lean=float(win.lean),
+        aim_trace=tuple((p, float(e), float(q)) for p, e, q in trace))
     flight = EngineFlight(float(t_air_sim), landing.copy(), predicted)
     after_td = sim.step_grf[int(round(float(times[k_td]) / dt)):, 1]
     landed = dataclasses.replace(

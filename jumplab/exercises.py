@@ -1626,19 +1626,21 @@ _add(Exercise(
 ))
 
 
-def _push_longer(panel: Any) -> str:
-    """Replan the physics jump at 0.5 m and at 0.75 m: is the farther one's push longer?"""
-    short = float(_panel_result(panel, x=0.5)["push_time"])
-    far = float(_panel_result(panel, x=0.75)["push_time"])
-    return "longer" if far > short else "shorter"
+def _air_time_longer(panel: Any) -> str:
+    """Replan the physics jump at 0.5 m and at 0.75 m: is the farther one's planned air time
+    longer?"""
+    times = [float(_panel_result(panel, x=x)["planned_t_air"]) for x in (0.5, 0.75)]
+    if not np.all(np.isfinite(times)):
+        raise JumpLabError(f"the panel could not plan 0.5 m and 0.75 m: {panel.result}")
+    return "longer" if times[1] > times[0] else "shorter"
 
 
 _add(Exercise(
     key="13.3",
     kind="choice", choices=("longer", "shorter"), needs=("panel",),
     aliases={"more": "longer", "less": "shorter"},
-    expected=_push_longer,
-    hint="Read the panel's push time at 0.5 m and at 0.75 m. The push runs from the end of the "
-         "windup to the first step without foot contact; a farther target asks a faster "
-         "takeoff, from a deeper crouch.",
+    expected=_air_time_longer,
+    hint="Read the panel's planned air time at 0.5 m and at 0.75 m. A faster takeoff does not "
+         "mean a shorter flight: both take off at least 66° steep, and at a fixed elevation "
+         "θ the flight over Δx takes t = sqrt(2 (tan θ Δx - Δy) / g).",
 ))

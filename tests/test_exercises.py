@@ -85,16 +85,16 @@ def _takeoff_first_zero(fy, start, min_steps):
     return _takeoff_step_by_hand(fy, start, 1)
 
 
-class _PushPanel:
-    """A stand-in for notebook 13's replan panel: push time by target distance."""
+class _AirPanel:
+    """A stand-in for notebook 13's replan panel: planned air time by target distance."""
 
-    push = {0.5: 0.17, 0.75: 0.22}
+    air = {0.5: 0.42, 0.75: 0.49}
 
     def __init__(self):
         self.result = {}
 
     def set(self, x):
-        self.result = {"push_time": self.push[round(x, 2)]}
+        self.result = {"planned_t_air": self.air[round(x, 2)]}
 
 
 def _leg_panel():
@@ -231,7 +231,7 @@ CASES = {
     "12.2": ({"jump": PLAN_SLOW, "sim": SIM_FAST}, "yes", "no"),
     "13.1": ({}, _takeoff_step_by_hand, _takeoff_first_zero),
     "13.2": ({"panel": _leg_panel()}, "double", "quadruple"),
-    "13.3": ({"panel": _PushPanel()}, "longer", "shorter"),
+    "13.3": ({"panel": _AirPanel()}, "longer", "shorter"),
 }
 
 

@@ -25,7 +25,7 @@ from ..stages import STAGE_COLOURS, Stage
 from .panel import Panel, float_slider
 
 __all__ = ["SpringLanding", "spring_landing", "LegSpringPanel", "ReplanPanel", "SETTLE",
-           "push_peak", "landing_peak", "LEG_STIFFNESS_HOPPING"]
+           "push_peak", "landing_peak", "LEG_STIFFNESS_HOPPING", "plain_log_axes"]
 
 #: The first engine steps of a physics jump, s: the standing pose meets the engine's floor and
 #: settles (a short spike of the contact force), before the windup has moved the body. The push's
@@ -120,7 +120,8 @@ class LegSpringPanel(Panel):
     stiffness : float
         Leg stiffness it starts at, kN/m.
     measured : dict, optional
-        What an engine landing measured: ``depth`` (m), ``mean`` and ``peak`` (body weights),
+        What an engine landing measured: ``depth`` (m), ``mean`` and ``peak`` (body weights;
+        the peak over the frames) and optionally ``spike`` (the peak over the engine steps),
         drawn as markers beside the spring's.
 
     Sliders: ``stiffness`` (kN/m, logarithmic), ``speed`` (m/s). Result keys: ``stiffness``
@@ -167,10 +168,13 @@ class LegSpringPanel(Panel):
             self.ax_d.plot([d], [self.measured["mean"]], "s", mfc="none", color="C3",
                            label="engine's landing: mean")
             self.ax_d.plot([d], [self.measured["peak"]], "v", mfc="none", color="C3",
-                           label="engine's landing: peak")
+                           label="engine's landing: peak (frames)")
+            if "spike" in self.measured:
+                self.ax_d.plot([d], [self.measured["spike"]], "x", color="C3",
+                               label="engine's landing: peak (steps)")
         self.ax_d.axhspan(2.0, 3.0, color="C2", alpha=0.15, label="people's push, 2-3")
-        self.ax_d.set_xscale("log")
-        self.ax_d.set_yscale("log")
+        plain_log_axes(self.ax_d, x=(0.01, 0.03, 0.1, 0.3), y=(1, 2, 3, 5, 10, 20, 50))
+        self.ax_d.set_xlim(self.depths[0], self.depths[-1])
         self.ax_d.set_xlabel("crouch depth d (m)")
         self.ax_d.set_ylabel("ground force (body weights)")
         self.ax_d.legend(fontsize=8, loc="upper right")
@@ -190,7 +194,7 @@ class LegSpringPanel(Panel):
         self.spring_peak.set_data([s.depth], [s.peak_force / weight])
         tops = [formula[0], s.peak_force / weight]
         if self.measured:
-            tops.append(self.measured["peak"])
+            tops.append(max(self.measured["peak"], self.measured.get("spike", 0.0)))
         self.ax_d.set_ylim(0.8, 1.5 * max(tops))
         self.ax_d.set_title(f"k = {stiffness:.1f} kN/m, v = {speed:.2f} m/s", fontsize=9)
         return {"stiffness": k, "speed": float(speed), "depth": s.depth,
@@ -200,25 +204,48 @@ class LegSpringPanel(Panel):
                 "formula_bw": 1.0 + float(speed) ** 2 / (2.0 * self.g * s.depth)}
 
 
+def plain_log_axes(ax, x=None, y=None) -> None:
+    """Logarithmic axes on ``ax`` labelled with plain numbers at the ticks ``x`` and ``y``
+    (none where a tick list is None)."""
+    from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
+
+    for ticks, axis, scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
+        if ticks is None:
+            continue
+        scale("log")
+        axis.set_major_locator(FixedLocator(list(ticks)))
+        fmt = ScalarFormatter()
+        fmt.set_scientific(False)
+        axis.set_major_formatter(fmt)
+        axis.set_minor_formatter(NullFormatter())
+
+
 def _steps(sim) -> np.ndarray:
     return np.arange(sim.n_steps) * sim.timestep + float(sim.motion.times[0])
 
 
-def push_peak(jump, sim=None) -> float:
-    """Largest vertical ground force of a physics jump's push, body weights: over the engine
-    steps from :data:`SETTLE` to the takeoff (``jump.t_takeoff``)."""
+def _peak(jump, sim, start: float, stop: float, frames: bool) -> float:
     sim = jump.options["simulation"] if sim is None else sim
-    t = _steps(sim)
-    push = (t >= SETTLE) & (t < jump.t_takeoff)
-    return float(sim.step_grf[push, 1].max() / (jump.motion.rig.mass * 9.81))
+    if frames:
+        t, fy = sim.motion.times, sim.grf[:, 1]
+    else:
+        t, fy = _steps(sim), sim.step_grf[:, 1]
+    window = (t >= start - 1e-9) & (t < stop)
+    return float(fy[window].max() / (jump.motion.rig.mass * 9.81))
 
 
-def landing_peak(jump, sim=None) -> float:
-    """Largest vertical ground force of a physics jump from its touchdown on, body weights."""
-    sim = jump.options["simulation"] if sim is None else sim
-    t = _steps(sim)
-    return float(sim.step_grf[t >= jump.t_touchdown - 1e-9, 1].max()
-                 / (jump.motion.rig.mass * 9.81))
+def push_peak(jump, sim=None, frames: bool = False) -> float:
+    """Largest vertical ground force of a physics jump's push, body weights: from
+    :data:`SETTLE` to the takeoff (``jump.t_takeoff``), over the engine steps (``step_grf``)
+    or, with ``frames``, over the frames (``grf``, the steps averaged over about a frame, as a
+    force plate sampled at the frame rate reads it)."""
+    return _peak(jump, sim, SETTLE, jump.t_takeoff, frames)
+
+
+def landing_peak(jump, sim=None, frames: bool = False) -> float:
+    """Largest vertical ground force of a physics jump from its touchdown on, body weights
+    (steps or, with ``frames``, frames, as :func:`push_peak`)."""
+    return _peak(jump, sim, jump.t_touchdown, np.inf, frames)
 
 
 class ReplanPanel(Panel):
@@ -237,15 +264,18 @@ class ReplanPanel(Panel):
         :func:`jumplab.plan_jump` (tests pass a stand-in).
 
     Slider: ``x`` (m). Result keys: ``landing_error`` (m), ``push_time`` (``jump.t_thrust``,
-    s), ``takeoff_speed`` (m/s), ``push_peak`` and ``landing_peak`` (body weights),
+    s), ``planned_t_air`` (the path estimate's) and ``t_air`` (simulated, s), ``takeoff_speed``
+    (m/s), ``push_peak`` and ``landing_peak`` (body weights, engine
+    steps; ``push_peak_frames`` and ``landing_peak_frames`` over the frames),
     ``balanced``, ``fell``, ``plan_time`` (s, 0 when cached), ``jump`` and ``message`` (why a
     target was refused; the drawing then stays as it was).
     """
 
     readout = (("landing_error_cm", "simulated landing error {:.1f} cm"),
                ("push_time", "push {:.3f} s"),
-               ("push_peak", "peak ground force: push {:.1f} body weights"),
-               ("landing_peak", "landing {:.1f} body weights"),
+               ("air_text", "air time planned / simulated {}"),
+               ("push_text", "peak ground force, engine steps / frames: push {}"),
+               ("landing_text", "landing {}"),
                ("ending", "{}"), ("plan_time", "planned in {:.1f} s"), ("message", "{}"))
 
     def __init__(self, rig: Any = None, x: float = 0.75, cache: dict | None = None,
@@ -286,6 +316,9 @@ class ReplanPanel(Panel):
             old = dict(self.result) if self.result else {}
             old.update({"landing_error": nan, "landing_error_cm": nan, "push_time": nan,
                         "takeoff_speed": nan, "push_peak": nan, "landing_peak": nan,
+                        "push_peak_frames": nan, "landing_peak_frames": nan,
+                        "push_text": "-", "landing_text": "-", "planned_t_air": nan,
+                        "t_air": nan, "air_text": "-",
                         "balanced": False, "fell": False, "ending": "", "plan_time": nan,
                         "jump": None, "message": f"{x:.2f} m refused: {err}"})
             return old
@@ -301,7 +334,10 @@ class ReplanPanel(Panel):
         self.ax_pose.set_title(f"physics method, target {x:.2f} m", fontsize=9)
         t = _steps(sim)
         weight = motion.rig.mass * 9.81
-        self.ax_force.plot(t, sim.step_grf[:, 1] / weight, color="k", lw=0.6)
+        self.ax_force.plot(t, sim.step_grf[:, 1] / weight, color="0.6", lw=0.5,
+                           label="engine steps")
+        self.ax_force.plot(motion.times, sim.grf[:, 1] / weight, color="k", lw=1.0,
+                           label="frames")
         edges = {s: motion.times[motion.stage_frames(s)] for s in
                  (Stage.WINDUP, Stage.THRUST, Stage.IN_AIR, Stage.LANDING)}
         for s, ts in edges.items():
@@ -310,13 +346,21 @@ class ReplanPanel(Panel):
         self.ax_force.set_xlabel("t (s)")
         self.ax_force.set_ylabel("vertical ground force (body weights)")
         self.ax_force.set_ylim(0.0, max(5.0, 1.1 * landing_peak(jump)))
+        self.ax_force.legend(fontsize=8, loc="upper left")
         fell = bool(sim.fell)
         ending = ("fell" if fell else "ends balanced" if jump.balanced
                   else "ends standing, not balanced")
+        peaks = {k: (f(jump), f(jump, frames=True))
+                 for k, f in (("push", push_peak), ("landing", landing_peak))}
         return {"landing_error": float(jump.landing_error),
                 "landing_error_cm": 100 * float(jump.landing_error),
                 "push_time": float(jump.t_thrust),
+                "planned_t_air": float(jump.estimate.t_air), "t_air": float(jump.t_air),
+                "air_text": f"{jump.estimate.t_air:.3f} / {jump.t_air:.3f} s",
                 "takeoff_speed": float(np.linalg.norm(jump.takeoff_velocity)),
-                "push_peak": push_peak(jump), "landing_peak": landing_peak(jump),
+                "push_peak": peaks["push"][0], "landing_peak": peaks["landing"][0],
+                "push_peak_frames": peaks["push"][1], "landing_peak_frames": peaks["landing"][1],
+                "push_text": "{:.1f} / {:.1f} body weights".format(*peaks["push"]),
+                "landing_text": "{:.1f} / {:.1f} body weights".format(*peaks["landing"]),
                 "balanced": bool(jump.balanced), "fell": fell, "ending": ending,
                 "plan_time": float(took), "jump": jump, "message": ""}

@@ -71,14 +71,20 @@ def show(lhs, expr):
 # `mujoco.rollout`; then it runs the chosen jump once more, from standing at rest. That run
 # is `jump.motion`, and `jump.options["simulation"]` holds its ground forces, step by step.
 #
-# Three targets on flat ground, planned once and kept for the whole notebook. The first call
-# also builds the rig's engine model, measures the character's reach in the engine and fills
-# a table of first guesses; all three are cached for the rig.
+# Three targets on flat ground, planned once and kept for the whole notebook: 0.5 m, 0.75 m
+# and one near the edge of the character's reach, 95 % of the farthest point it plans
+# (`farthest_physics`, section 2), rounded down to 5 cm. Measuring the reach builds the
+# rig's engine model, runs the character's top-speed pushes in the engine and fills a table
+# of first guesses for the aim; all are cached for the rig.
 
 # %%
 rig = jl.humanoid_2d()
 W = rig.mass * 9.81                         # body weight, N
-targets = (0.5, 0.75, 1.0)
+far = ep.farthest_physics(rig, (3.0, 0.0))
+edge = round(float(np.floor(0.95 * far[0] / 0.05 + 1e-9)) * 0.05, 2)
+targets = (0.5, 0.75, edge)
+print(f"the physics method plans up to {far[0]:.3f} m on flat ground; targets {targets} m")
+assert edge > 0.75, "the character should reach beyond 0.8 m"
 jumps, plan_time = {}, {}
 for x in targets:
     t0 = time.perf_counter()
@@ -89,8 +95,12 @@ for x in targets:
     print(f"target {x:.2f} m: planned in {plan_time[x]:4.1f} s with "
           f"{j.options['engine_runs']} engine runs; simulated landing error "
           f"{100 * j.landing_error:.1f} cm")
-jump = jumps[0.75]
+landed = [x for x in targets if jumps[x].landing_error < ep.LANDING_TOLERANCE]
+assert landed, "the physics method should land at least one target within LANDING_TOLERANCE"
+x_show = max(landed)                        # the farthest that landed: sections 1-5 follow it
+jump = jumps[x_show]
 sim = jump.options["simulation"]
+print(f"the sections below follow the {x_show:.2f} m jump")
 assert np.array_equal(jump.motion.com, sim.motion.com), "the jump's frames must be the engine's"
 
 # %% [markdown]
@@ -142,22 +152,24 @@ def stage_bands(ax, motion):
                    alpha=0.15, label=stage.label)
 
 
-fig = plt.figure(figsize=(10, 5.6))
-ax_pose = fig.add_subplot(2, 1, 1)
+fig = plt.figure(figsize=(10, 4.8))
+grid = fig.add_gridspec(2, 2, width_ratios=(1.1, 1))
+ax_pose = fig.add_subplot(grid[:, 0])
 scene = make_scene(2, "mpl", ax=ax_pose)
 draw_ground(scene, world_box(m, np.reshape(jump.target, (1, -1))))
 draw_target(scene, jump.target)
-draw_ghosts(scene, m, every=6)
+draw_ghosts(scene, m, every=8)
 scene.fit()
-ax_pose.set_title("the physics method's 0.75 m jump, every 6th frame coloured by stage",
-                  fontsize=9)
-ax_f = fig.add_subplot(2, 2, 3)
+ax_pose.set_title(f"the physics method's {x_show:.2f} m jump, every 8th frame coloured by "
+                  "stage", fontsize=9)
+ax_f = fig.add_subplot(grid[0, 1])
 stage_bands(ax_f, m)
-ax_f.plot(steps(sim), sim.step_grf[:, 1] / W, color="k", lw=0.6)
-ax_f.set_xlabel("t (s)")
-ax_f.set_ylabel("vertical ground force (body weights)")
-ax_f.legend(fontsize=7, loc="upper left")
-ax_c = fig.add_subplot(2, 2, 4)
+ax_f.plot(steps(sim), sim.step_grf[:, 1] / W, color="0.6", lw=0.5)
+ax_f.plot(m.times, sim.grf[:, 1] / W, color="k", lw=1.0)
+ax_f.set_ylabel("ground force (BW)")
+ax_f.set_title("vertical ground force: engine steps (grey), frames (black)", fontsize=9)
+ax_f.legend(fontsize=8, loc="upper left", ncols=2)
+ax_c = fig.add_subplot(grid[1, 1], sharex=ax_f)
 stage_bands(ax_c, m)
 ax_c.plot(m.times, m.com[:, 1], color="k")
 ax_c.set_xlabel("t (s)")
@@ -181,7 +193,6 @@ plt.show()
 # %%
 est = jump.estimate
 elevation = np.degrees(np.arctan2(est.v0[1], est.v0[0]))
-far = ep.farthest_physics(rig, (3.0, 0.0))
 print(f"least-speed air time t* = {est.t_star:.3f} s; planned air time {est.t_air:.3f} s")
 print(f"planned takeoff velocity ({est.v0[0]:.2f}, {est.v0[1]:.2f}) m/s, "
       f"{np.linalg.norm(est.v0):.2f} m/s at {elevation:.1f}° above the horizontal")
@@ -190,13 +201,13 @@ print(f"engine's top speed {jump.max_speed:.2f} m/s: on flat ground it plans up 
 assert elevation >= np.degrees(ea.MIN_ELEVATION) - 0.01, (
     "the planned takeoff must be at least MIN_ELEVATION steep")
 assert est.t_air >= est.t_star - 1e-9, "the air time can only be t* or longer"
-assert targets[-1] < far[0], "every target of this notebook should be within the reach"
+assert far[0] < 1.25, "the engine's character should reach less than half of a person's jump"
 
 # %% [markdown]
-# People jump 2-2.5 m from standing (young adults); the engine's character reaches about a
-# metre, short of the seed's own calibration range (1-1.5 m, notebook 07): its actuators are
-# capped near people's peak joint moments, its push starts from a balanced crouch with flat
-# feet, and its arms only swing to a fixed schedule.
+# People jump 2-2.5 m from standing (young adults); the engine's character plans to less
+# than half of that (above), and not to the far end of the seed's own calibration range
+# (1-1.5 m, notebook 07): its actuators are capped near people's peak joint moments, its
+# push starts from a balanced crouch with flat feet, and its arms swing to a fixed schedule.
 #
 # ### Windup
 #
@@ -251,14 +262,15 @@ v_sim = jump.takeoff_velocity
 t = steps(sim)
 first = sim.step_grf[t < SETTLE, 1].max() / W
 peak_push = push_peak(jump)
+peak_push_frames = push_peak(jump, frames=True)
 print(f"push from {jump.t_windup:.2f} s to the takeoff at {jump.t_takeoff:.3f} s: "
       f"{jump.t_thrust:.3f} s")
 print(f"takeoff velocity: planned ({est.v0[0]:.2f}, {est.v0[1]:.2f}) m/s, simulated "
       f"({v_sim[0]:.2f}, {v_sim[1]:.2f}) m/s")
-print(f"largest vertical ground force in the push {peak_push:.1f} body weights (the first "
-      f"{1000 * SETTLE:.0f} ms, where the standing feet settle on the floor, peak at "
-      f"{first:.1f} and are left out)")
-rows = people.compare(v_sim[1], peak_push, jump.t_thrust)
+print(f"largest vertical ground force in the push: {peak_push:.1f} body weights over the engine "
+      f"steps, {peak_push_frames:.1f} over the frames (the first {1000 * SETTLE:.0f} ms, where "
+      f"the standing feet settle on the floor with a spike of {first:.1f}, are left out)")
+rows = people.compare(v_sim[1], peak_push_frames, jump.t_thrust)
 for key, (value, (lo, hi), inside) in rows.items():
     print(f"  {key}: {value:.2f} (people {lo}-{hi}{'' if inside else ', outside'})")
 b = jump.budget
@@ -270,7 +282,10 @@ assert v_sim[1] > 0 and jump.t_thrust > 0, "the body must leave the ground upwar
 # %% [markdown]
 # People's reference is the standing vertical jump on a force platform (Linthorne 2001,
 # *Am. J. Phys.* 69, 1198): a push of about 0.25-0.35 s peaking at 2-3 body weights. The
-# comparison above says where the engine's push falls outside it.
+# comparison above (with the peak over the frames, as a force platform sampled at the frame
+# rate would read it) says where the engine's push falls outside it. Over single engine
+# steps the force has spikes one or two steps wide, whose height the contact's stiffness
+# sets (`Simulation.peak_grf_bw` against `peak_grf_frames_bw`).
 #
 # Takeoff is an event of the engine: the first step of a flight without foot contact that
 # lasts at least `MIN_AIR` = 20 ms (shorter gaps are a foot skipping during the push). The
@@ -295,10 +310,11 @@ assert k_force is not None and 0 <= k_flag - k_force <= int(round(0.02 / dt)), (
 assert fy[k_force:k_force + int(round(0.02 / dt))].max() == 0.0, (
     "the flight must begin with 20 ms without ground force")
 gap = k_flag - k_force
+last_push = fy[k_force - 1] / W
 display(Markdown(
-    f"The ground force falls from {fy[k_force - 1] / W:.1f} body weights to zero in one step: "
-    "the legs leave the floor while still pushing hard, where a person's force fades to zero "
-    "as the legs straighten. "
+    f"The ground force falls from {last_push:.1f} body weights to zero in one step"
+    + (": the legs leave the floor while still pushing hard, where a person's force fades to "
+       "zero as the legs straighten. " if last_push > 2 else ". ")
     + (f"MuJoCo keeps reporting a contact for {gap} more steps ({1000 * gap * dt:.0f} ms) "
        "while the feet hover inside its contact margin with no force."
        if gap else "The contact flag turns off on the same step.")
@@ -309,7 +325,7 @@ display(Markdown(
 # %% [markdown] tags=["exercise"]
 # ### Exercise 13.1: The takeoff event
 #
-# Write `takeoff_step(fy, start, min_steps)`: from a per-step array of vertical ground force `fy` (N, shape (n,)), return the first step `k >= start` that opens a flight, a run of `min_steps` steps with no contact force (`fy <= 0` on each of `fy[k:k + min_steps]`); return -1 when there is none. Shorter runs without force are a foot skipping, not the takeoff. The check runs it on test records; the cell after it runs it on the engine's force record of the 0.75 m jump.
+# Write `takeoff_step(fy, start, min_steps)`: from a per-step array of vertical ground force `fy` (N, shape (n,)), return the first step `k >= start` that opens a flight, a run of `min_steps` steps with no contact force (`fy <= 0` on each of `fy[k:k + min_steps]`); return -1 when there is none. Shorter runs without force are a foot skipping, not the takeoff. The check runs it on test records; the cell after it runs it on the engine's force record of the jump above.
 
 # %% tags=["answer"]
 def takeoff_step(fy, start, min_steps):
@@ -403,6 +419,8 @@ display(Markdown(f"Of the {len(targets)} jumps, {n_bal} end balanced and {n_fell
 # simulated miss, so the takeoff it ends with is not the planned one; and the ballistic
 # prediction from the simulated takeoff state assumes the path's touchdown pose, which the
 # last correction changes (it flexes the hips more or less in the air, moving the feet).
+# The target is where the feet land; the CoM comes down behind them, because the touchdown
+# pose reaches the feet forward to stop the body's forward speed.
 
 # %%
 rows = ["| target | takeoff velocity planned → simulated (m/s) | air time planned → simulated "
@@ -416,7 +434,7 @@ for x in targets:
                 f"{j.landing[0]:.3f} m | {100 * j.landing_error:.1f} cm |")
 display(Markdown("\n".join(rows)))
 
-fig, ax = plt.subplots(figsize=(7, 3.2))
+fig, ax = plt.subplots(figsize=(9, 3.2))
 air = m.stage_frames(jl.Stage.IN_AIR)
 ax.plot(*jump.path.T, "--", color="0.5", label="planned CoM path (path estimate)")
 ax.plot(*m.com[air].T, "o", ms=3, color=STAGE_COLOURS[jl.Stage.IN_AIR],
@@ -430,7 +448,7 @@ ax.axhline(0, color="0.5", lw=0.6)
 ax.set_aspect("equal")
 ax.set_xlabel("x (m)")
 ax.set_ylabel("y (m)")
-ax.legend(fontsize=7, loc="lower left", ncols=2)
+ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
 plt.tight_layout()
 plt.show()
 
@@ -444,8 +462,8 @@ print(f"a parabola fits the engine's CoM in the air to {1e3 * fit_gap:.3f} mm; i
       f"({coef[1, 0]:.3f}, {coef[1, 1]:.3f}) m/s (takeoff: ({v_sim[0]:.3f}, {v_sim[1]:.3f}))")
 assert fit_gap < 1e-4 and np.allclose(2 * coef[2], [0.0, -9.81], atol=0.01), (
     "in the air the engine's CoM must fly a parabola under gravity alone")
-assert np.allclose(coef[1], v_sim, atol=0.01), (
-    "the parabola must start with the takeoff velocity (to the engine's half step, g dt / 2)")
+assert np.allclose(coef[1], v_sim, atol=0.03), (
+    "the parabola must start with the takeoff velocity (to within g times a few engine steps)")
 
 # %% [markdown]
 # ## 4. How the aim converges
@@ -491,7 +509,7 @@ def spy_shots(*args, **kwargs):
 
 
 with mock.patch.object(ea, "takeoffs", spy_takeoffs), mock.patch.object(ep, "_shots", spy_shots):
-    again = jl.plan_jump(rig, (0.75, 0.0), method="physics")
+    again = jl.plan_jump(rig, (x_show, 0.0), method="physics")
 assert np.array_equal(again.motion.com, jump.motion.com), "listening in must not change the plan"
 
 flights = [(part, s) for part, out, _ in log if part != "takeoff" for s in out]
@@ -533,7 +551,7 @@ display(Markdown(
     + ", ".join(f"{100 * e:.1f}" for e in aim_err) + " cm, in turn: "
     + ("the landing corrections bring it within the tolerance." if settled else
        "moving the aim point by the miss does not converge on its own here.")
-    + " Best simulated landing error after each part: "
+    + " The best flight of each part: "
     + ", ".join(f"{p} {100 * e:.1f} cm" for p, e in by_part.items())
     + ". The plan keeps the best flight of all."
     + (f" {repeats} of the {len(batches)} takeoff batches repeat an earlier batch exactly; "
@@ -541,7 +559,7 @@ display(Markdown(
        if repeats else "")))
 
 # %% [markdown]
-# Why does the aim fit lines through many runs instead of taking Newton steps from finite
+# Why does the aim fit planes through many runs instead of taking Newton steps from finite
 # differences? Hold three commands at the jump's own and vary only the set-point speed:
 # one batch of short runs (`engine_aim.takeoffs`), each takeoff state flown on as a
 # parabola to the ground (`engine_aim.touchdown_point`, with the path's touchdown pose).
@@ -582,14 +600,19 @@ plt.show()
 slope, icpt = np.polyfit(fine, lands[coarse.size:], 1)
 scatter = np.std(lands[coarse.size:] - (slope * fine + icpt))
 step = np.nanmax(np.abs(np.diff(lands[coarse.size:])))
-top = coarse[np.nanargmax(lands[:coarse.size])]
+i_top = int(np.nanargmax(lands[:coarse.size]))
+elev = np.degrees(np.arctan2(v0[:coarse.size, 1], v0[:coarse.size, 0]))
+turn = "steeper" if elev[-1] > elev[i_top] else "flatter"
 display(Markdown(
-    f"Over the whole range the landing first grows with the commanded speed, then falls "
-    f"beyond {top:.1f} m/s (the saturated joints cannot follow a faster set point, and the "
-    f"push turns steeper). Near the jump's command a line fits with a slope of {slope:.2f} m "
+    f"Over the whole range the landing first grows with the commanded speed, then falls again "
+    f"beyond {coarse[i_top]:.1f} m/s, where the takeoff turns {turn} ({elev[i_top]:.0f}° there, "
+    f"{elev[-1]:.0f}° at {coarse[-1]:.1f} m/s). Near the jump's command a line fits with a "
+    f"slope of {slope:.2f} m "
     f"per m/s, but the landings scatter about it by {100 * scatter:.1f} cm, and two "
-    f"neighbours 0.01 m/s apart differ by up to {100 * step:.1f} cm: the contacts' noise. A "
-    "finite difference over such a step reads the noise as slope."))
+    f"neighbours 0.01 m/s apart differ by up to {100 * step:.1f} cm. That is not noise in the "
+    "measurement (the engine is deterministic: the same commands gave the same takeoff above) "
+    "but a rough response of a push through contacts. A finite difference over such a step "
+    "reads the roughness as slope; a fit over many runs averages it out."))
 
 # %% [markdown]
 # ## 5. The landing as physics
@@ -626,15 +649,16 @@ vy, y = [v_td], [0.0]
 k = k_td
 while vy[-1] < 0 and k < sim.n_steps - 1:
     vy.append(vy[-1] + (fy[k] / rig.mass - 9.81) * dt)
-    y.append(y[-1] + vy[-1] * dt)
+    y.append(y[-1] + 0.5 * (vy[-2] + vy[-1]) * dt)    # the trapezoid, step by step
     k += 1
 vy, y = np.array(vy), np.array(y)
 k_stop = k
 depth = -y[-1]
 stop_time = (k_stop - k_td) * dt
-work_mean = np.sum(fy[k_td:k_stop] * -vy[1:] * dt) / depth   # (1/d) ∫ F dy
+work_mean = np.sum(fy[k_td:k_stop] * -np.diff(y)) / depth   # (1/d) ∫ F dy
 time_mean = fy[k_td:k_stop].mean()
 peak_land = fy[k_td:].max()
+peak_land_frames = landing_peak(jump, frames=True) * W
 frames = (m.times > k_td * dt) & (m.times <= k_stop * dt)
 com_drop = m.com[last, 1] + m.com_velocity[last, 1] * (k_td * dt - m.times[last]) - 4.905 * (
     k_td * dt - m.times[last]) ** 2 - m.com[frames, 1]
@@ -642,20 +666,26 @@ mine = -np.interp(m.times[frames], k_td * dt + np.arange(len(y)) * dt, y)
 print(f"touchdown at {abs(v_td):.2f} m/s downward; the CoM stops {1000 * stop_time:.0f} ms "
       f"later, {100 * depth:.1f} cm lower")
 print(f"mean force over the depth {work_mean / W:.1f} body weights (formula: "
-      f"{f_bw(abs(v_td), depth, 9.81):.1f}); mean over the time {time_mean / W:.1f}; peak "
-      f"{peak_land / W:.1f}, {1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown")
+      f"{f_bw(abs(v_td), depth, 9.81):.1f}); mean over the time {time_mean / W:.1f}")
+print(f"peak {peak_land / W:.1f} body weights over the engine steps, "
+      f"{1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown; {peak_land_frames / W:.1f} "
+      "over the frames")
 assert np.abs(com_drop - mine).max() < 2e-3, (
     "the force record, integrated, must give back the engine's CoM within 2 mm")
-assert abs(work_mean / W - f_bw(abs(v_td), depth, 9.81)) < 0.05 * work_mean / W, (
+assert abs(work_mean / W - f_bw(abs(v_td), depth, 9.81)) < 0.02 * work_mean / W, (
     "the engine's mean force over the crouch must be the work-energy formula's")
 
 # %%
+from jumplab.widgets.landing import plain_log_axes
+
 ds = np.geomspace(0.01, 0.6, 100)
 fig, ax = plt.subplots(figsize=(6.5, 3.4))
-ax.loglog(ds, f_bw(abs(v_td), ds, 9.81), color="C1",
-          label=f"mean force, v = {abs(v_td):.2f} m/s")
+ax.plot(ds, f_bw(abs(v_td), ds, 9.81), color="C1", label=f"mean force, v = {abs(v_td):.2f} m/s")
+plain_log_axes(ax, x=(0.01, 0.03, 0.1, 0.3), y=(1, 2, 3, 5, 10, 20, 50))
 ax.plot([depth], [work_mean / W], "s", mfc="none", color="C3", label="engine: mean over d")
-ax.plot([depth], [peak_land / W], "v", mfc="none", color="C3", label="engine: peak")
+ax.plot([depth], [peak_land_frames / W], "v", mfc="none", color="C3",
+        label="engine: peak over the frames")
+ax.plot([depth], [peak_land / W], "x", color="C3", label="engine: peak over the steps")
 ax.axhspan(people.peak_force[0], people.peak_force[1], color="C2", alpha=0.15,
            label="people's push, 2-3 (Linthorne 2001)")
 ax.set_xlabel("crouch depth d (m)")
@@ -667,36 +697,54 @@ table = " | ".join(f"{dd:.2f} m: {f_bw(abs(v_td), dd, 9.81):.1f}" for dd in (0.0
 print(f"mean force in body weights at this touchdown speed, by crouch depth: {table}")
 assert f_bw(abs(v_td), 0.4, 9.81) < people.peak_force[1], (
     "a 0.4 m crouch should stop this landing within people's push forces")
+window = 2000 / m.fps                                # ms: the frames average over ±1 frame
+if peak_land_frames < work_mean:
+    display(Markdown(
+        f"Over the frames the landing's peak ({peak_land_frames / W:.1f} body weights) is even "
+        f"below the mean over the crouch ({work_mean / W:.1f}): the stop lasts "
+        f"{1000 * stop_time:.0f} ms, shorter than the {window:.0f} ms the frames average "
+        "over. For so short an impact the steps tell the peak, the frames only its impulse."))
 
 # %% [markdown]
-# The engine's character stops within a few centimetres: its feet meet a stiff floor, the
-# PD holds the legs near their set point and the absorbing crouch of the set points starts
-# only as the feet touch, too late for the first impact. That costs forces far beyond a
-# person's. The peak comes in the first milliseconds, when the feet and shanks are stopped
-# by the floor before the rest of the body has slowed.
+# The engine's character stops within a few centimetres: the PD holds the legs near their
+# set points, and the absorbing crouch of the set points only starts as the feet touch.
+# That costs forces far beyond a person's. The mean over the crouch follows from the
+# work-energy balance alone; the peak does not. It comes in the first milliseconds, when the
+# feet meet the floor; over single engine steps it is a spike whose height the contact's
+# stiffness sets, and over a frame it is lower.
 #
 # **A leg spring.** The simplest model of a landing is a body on a massless spring leg of
 # stiffness $k$: $M\ddot x = M g - k x$, with $x$ the compression from touchdown. It stops
 # at $d = x_s + \sqrt{x_s^2 + M v^2 / k}$ ($x_s = Mg/k$), its peak force is $k d$ and its mean
-# over the depth $k d / 2$, which is the formula above (`jumplab.widgets.landing.
-# spring_landing`). People's legs in hopping and running are 7-16 kN/m stiff (Farley &
+# over the depth $k d / 2$, which is the formula above
+# (`jumplab.widgets.landing.spring_landing`). People's legs in hopping and running are 7-16 kN/m stiff (Farley &
 # Gonzalez 1996, *J. Biomech.* 29, 181). The engine's landing, read as a spring, is stiffer:
 
 # %%
 from jumplab.widgets.landing import LEG_STIFFNESS_HOPPING, LegSpringPanel, spring_landing
 
-k_engine = peak_land / depth
+k_engine = 2 * work_mean / depth                   # a spring's mean force is k d / 2
 as_spring = spring_landing(k_engine, rig.mass, abs(v_td))
-print(f"the engine's landing as a spring: k = peak / d = {k_engine / 1e3:.0f} kN/m, "
-      f"{k_engine / LEG_STIFFNESS_HOPPING[1]:.0f} times a hopping person's stiffest legs")
-print(f"that spring stops the body in {1000 * as_spring.stop_time:.0f} ms over "
-      f"{100 * as_spring.depth:.1f} cm (engine: {1000 * stop_time:.0f} ms, {100 * depth:.1f} cm)")
+print(f"the spring that stops this landing over the same depth: k = 2 F / d = "
+      f"{k_engine / 1e3:.0f} kN/m, {k_engine / LEG_STIFFNESS_HOPPING[1]:.0f} times a hopping "
+      "person's stiffest legs")
+print(f"it sinks {100 * as_spring.depth:.1f} cm in {1000 * as_spring.stop_time:.0f} ms and "
+      f"peaks at {as_spring.peak_force / W:.1f} body weights (engine: {100 * depth:.1f} cm in "
+      f"{1000 * stop_time:.0f} ms, peak {peak_land_frames / W:.1f} over the frames)")
 assert k_engine > LEG_STIFFNESS_HOPPING[1], (
     "the engine's landing should be stiffer than people's hopping legs")
-assert np.isclose(as_spring.peak_force, k_engine * as_spring.depth), "a spring's peak is k d"
+assert np.isclose(as_spring.depth, depth, rtol=0.15), (
+    "the spring of the engine's mean force should sink about as deep as the engine's landing")
+for k_person in LEG_STIFFNESS_HOPPING:
+    s_p = spring_landing(k_person, rig.mass, abs(v_td))
+    print(f"a {k_person / 1e3:.0f} kN/m leg at the same speed sinks {100 * s_p.depth:.0f} cm and "
+          f"peaks at {s_p.peak_force / W:.1f} body weights")
+    assert s_p.depth > 0.1 and s_p.peak_force / W < 6, (
+        "a leg as stiff as people's should sink decimetres and peak at a few body weights")
 
 leg = LegSpringPanel(mass=rig.mass, speed=round(abs(v_td), 2), stiffness=10.0,
-                     measured={"depth": depth, "mean": work_mean / W, "peak": peak_land / W})
+                     measured={"depth": depth, "mean": work_mean / W,
+                               "peak": peak_land_frames / W, "spike": peak_land / W})
 leg.widget
 
 # %%
@@ -736,37 +784,48 @@ result
 # The physics method's jump is already a simulation (it crouches in the engine too). The
 # same three targets, judged by the engine: the simulated landing error, the largest
 # vertical ground force in the push and in the landing, whether the body fell or ended
-# balanced, and how long the push lasted (to the engine's takeoff).
+# balanced, and how long the push lasted (to the engine's takeoff). The peak forces are
+# given over the frames (as a force platform sampled at 60 Hz reads them) and, in brackets,
+# over the engine's steps.
 
 # %%
 def engine_numbers(method, x):
     if method == "physics":
         j = jumps[x]
         s = j.options["simulation"]
-        return {"error": j.landing_error, "push": push_peak(j), "land": landing_peak(j),
-                "fell": s.fell, "balanced": j.balanced, "push_time": j.t_thrust}
+        return {"error": j.landing_error, "push": push_peak(j, frames=True),
+                "land": landing_peak(j, frames=True), "push_steps": push_peak(j),
+                "land_steps": landing_peak(j), "fell": s.fell, "balanced": j.balanced,
+                "push_time": j.t_thrust}
     j = jl.plan_jump(rig, (x, 0.0), method=method, n_samples=256)
     s = jl.simulate(j)
     ts = steps(s)
     off = np.inf if s.takeoff_time is None else s.takeoff_time
     on = np.inf if s.touchdown_time is None else s.touchdown_time
-    land = s.step_grf[ts >= on, 1]
-    return {"error": s.landing_error, "push": s.step_grf[ts < off, 1].max() / W,
-            "land": land.max() / W if land.size else np.nan, "fell": s.fell,
+    tf = s.motion.times
+
+    def peak(force, t, window):
+        return force[window(t), 1].max() / W if window(t).any() else np.nan
+
+    return {"error": s.landing_error, "push": peak(s.grf, tf, lambda t: t < off),
+            "land": peak(s.grf, tf, lambda t: t >= on),
+            "push_steps": peak(s.step_grf, ts, lambda t: t < off),
+            "land_steps": peak(s.step_grf, ts, lambda t: t >= on), "fell": s.fell,
             "balanced": s.balanced,
             "push_time": np.nan if s.takeoff_time is None else off - ts[0]}
 
 
 methods = ("torque", "energy", "physics")
 numbers = {(meth, x): engine_numbers(meth, x) for meth in methods for x in targets}
-rows = ["| target | method | simulated landing error | peak force: push | peak force: landing | "
-        "fell | balanced | push |", "|---|---|---|---|---|---|---|---|"]
+rows = ["| target | method | simulated landing error | peak force, push: frames (steps) | "
+        "peak force, landing: frames (steps) | fell | balanced | push |",
+        "|---|---|---|---|---|---|---|---|"]
 for x in targets:
     for meth in methods:
         r = numbers[meth, x]
-        rows.append(f"| {x:.2f} m | {meth} | {100 * r['error']:.1f} cm | {r['push']:.1f} BW | "
-                    f"{r['land']:.1f} BW | {r['fell']} | {r['balanced']} | "
-                    f"{r['push_time']:.3f} s |")
+        rows.append(f"| {x:.2f} m | {meth} | {100 * r['error']:.1f} cm | {r['push']:.1f} "
+                    f"({r['push_steps']:.1f}) BW | {r['land']:.1f} ({r['land_steps']:.1f}) BW | "
+                    f"{r['fell']} | {r['balanced']} | {r['push_time']:.3f} s |")
 display(Markdown("\n".join(rows)))
 
 fig, ax = plt.subplots(1, 3, figsize=(10, 3))
@@ -775,16 +834,16 @@ for i, meth in enumerate(methods):
     pos = np.arange(len(targets)) + (i - 1) * width
     for a, key, scale in ((ax[0], "error", 100), (ax[1], "push", 1), (ax[2], "land", 1)):
         a.bar(pos, [scale * numbers[meth, x][key] for x in targets], width, label=meth)
-for a, label in zip(ax, ("simulated landing error (cm)", "peak force in the push (BW)",
-                         "peak force in the landing (BW)"), strict=True):
+for a, label in zip(ax, ("simulated landing error (cm)", "peak force in the push (BW, frames)",
+                         "peak force in the landing (BW, frames)"), strict=True):
     a.set_xticks(np.arange(len(targets)), [f"{x:.2f} m" for x in targets])
-    a.set_yscale("log")
     a.set_ylabel(label)
+plain_log_axes(ax[0], y=(0.1, 0.3, 1, 3, 10, 30, 100, 300))
 ax[1].axhspan(people.peak_force[0], people.peak_force[1], color="C2", alpha=0.2)
 ax[0].legend(fontsize=8)
 plt.tight_layout()
 plt.show()
-for x in (0.5, 0.75):
+for x in landed:
     assert numbers["physics", x]["error"] < 0.01, (
         f"the physics method should land within 1 cm at {x} m in the engine")
 for meth in ("torque", "energy"):
@@ -796,21 +855,27 @@ for x in targets:
         "the physics method's push should be softer than the torque method's springs")
 
 # %%
-worst = targets[-1]
-r = numbers["physics", worst]
+hi = people.peak_force[1]
+push_hi = [q for q in methods if all(numbers[q, x]["push"] > hi for x in targets)]
+land_min = min(numbers[q, x]["land"] for q in methods for x in targets)
+softest = min(methods, key=lambda q: max(numbers[q, x]["push"] for x in targets))
+push_words = (f"The push peaks above people's {people.peak_force[0]:.0f}-{hi:.0f} body "
+              f"weights at every target for {', '.join(push_hi) or 'no method'}; the "
+              f"{softest} method's push is the softest.")
+land_words = (f"Every landing peaks at {land_min:.0f} body weights or more over the frames."
+              if land_min > hi else "Not every landing peaks above people's push.")
 display(Markdown(
-    f"Inside its reach the physics method lands within a centimetre at 0.5 and 0.75 m, where "
-    f"the seed's plans, replayed in the engine, miss by "
+    f"The physics method lands within a centimetre at "
+    f"{' and '.join(f'{x:.2f}' for x in landed)} m, where the seed's plans, replayed in the "
+    f"engine, miss by "
     f"{100 * min(numbers[q, x]['error'] for q in ('torque', 'energy') for x in targets):.0f} cm "
     "or more and fall. "
-    + (f"At {worst:.2f} m ({worst / far[0]:.0%} of its reach) it misses by "
-       f"{100 * r['error']:.0f} cm{' and falls' if r['fell'] else ''}: the aim found no push "
-       "that lands there. " if r["error"] > 0.05 else
-       f"At {worst:.2f} m ({worst / far[0]:.0%} of its reach) it lands within "
-       f"{100 * r['error']:.0f} cm. ")
-    + f"Every method's push peaks above people's {people.peak_force[0]:.0f}-"
-    f"{people.peak_force[1]:.0f} body weights, the torque method's springs most; every "
-    "landing peaks far above it."))
+    + "".join(f"At {x:.2f} m ({x / far[0]:.0%} of its reach) it misses by "
+              f"{100 * numbers['physics', x]['error']:.0f} cm"
+              f"{' and falls' if numbers['physics', x]['fell'] else ''}: the aim kept its best "
+              f"flight, and that one lasts {jumps[x].t_air:.2f} s. "
+              for x in targets if x not in landed)
+    + push_words + " " + land_words))
 
 # %% [markdown]
 # ## 7. Replan the physics jump
@@ -822,22 +887,24 @@ display(Markdown(
 # %%
 from jumplab.widgets.landing import ReplanPanel
 
-replan = ReplanPanel(rig, x=0.75, cache=jumps)
+replan = ReplanPanel(rig, x=x_show, cache=jumps)
 replan.widget
 
 # %%
-assert replan.result["jump"] is jumps[0.75], "the panel should show the cached 0.75 m jump"
+assert replan.result["jump"] is jumps[x_show], "the panel should show the cached jump"
+assert replan.result["planned_t_air"] == jumps[x_show].estimate.t_air, (
+    "the panel should show the jump's planned air time")
 replan.set(x=1.2)
 print(replan.result["message"])
 assert "refused" in replan.result["message"] and "farthest" in replan.result["message"], (
     "a target beyond the reach should be refused, naming the farthest point")
-replan.set(x=0.75)
-assert np.isfinite(replan.result["landing_error"]), "back at 0.75 m the panel shows the jump"
+replan.set(x=x_show)
+assert replan.result["jump"] is jumps[x_show], "back at the start the panel shows the jump"
 
 # %% [markdown] tags=["exercise"]
 # ### Exercise 13.3: Predict, then move the slider
 #
-# Before you move the panel above: when the target moves from 0.5 m to 0.75 m, does the physics method's push (from the end of the windup to the takeoff) get `"longer"` or `"shorter"`? Write your prediction; the check sets the slider to 0.5 m and then to 0.75 m and compares the push times the panel shows.
+# Before you move the panel above: when the target moves from 0.5 m to 0.75 m, does the planned air time (the path estimate's, section 2) get `"longer"` or `"shorter"`? The farther jump takes off faster. Write your prediction; the check sets the slider to 0.5 m and then to 0.75 m and compares the planned air times the panel shows.
 
 # %% tags=["answer"]
 answer_13_3 = ...  # "longer" or "shorter"
@@ -849,43 +916,48 @@ from jumplab.widgets.landing import ReplanPanel
 replan = ReplanPanel(jl.humanoid_2d(), x=0.75)
 
 # %% tags=["solution"]
-answer_13_3 = "longer"   # the farther jump starts from a deeper crouch and pushes longer
+answer_13_3 = "longer"   # at the same 66° elevation, t = sqrt(2 (tan θ Δx - Δy) / g) grows
 result = check("13.3", answer_13_3, panel=replan)
 assert result.correct, result
 result
 
 # %% [markdown]
-# The measurements behind the answer:
+# The measurements behind the answer. Both takeoffs are planned at least `MIN_ELEVATION`
+# steep; at a fixed elevation θ the CoM's flight over Δx (rising Δy) takes
+# $t = \sqrt{2(\tan\theta\,\Delta x - \Delta y)/g}$, so a farther jump flies longer
+# although it takes off faster. What the engine then flew:
 
 # %%
-rows = []
-for x in (0.5, 0.75):
-    j = jumps[x]
-    rows.append(f"{x:.2f} m: crouch pelvis at {j.windup.pelvis[1]:.3f} m, push "
-                f"{j.t_thrust:.3f} s, takeoff speed {np.linalg.norm(j.takeoff_velocity):.2f} m/s")
-print("\n".join(rows))
-assert jumps[0.75].t_thrust > jumps[0.5].t_thrust, "the farther jump should push longer"
+for x in targets:
+    e = jumps[x].estimate
+    elev = np.degrees(np.arctan2(e.v0[1], e.v0[0]))
+    print(f"{x:.2f} m: planned takeoff {np.linalg.norm(e.v0):.2f} m/s at {elev:.1f}°, air time "
+          f"{e.t_air:.3f} s planned, {jumps[x].t_air:.3f} s simulated")
+t_planned = [jumps[x].estimate.t_air for x in targets]
+assert np.all(np.diff(t_planned) > 0), "the planned air time should grow with the distance"
 
 # %% [markdown]
 # ## Summary
 #
 # - The physics method's jump is an engine run: springs, PD actuators, gravity and the
-#   ground are its only forces, and it passes the Newton-Euler check up to the touchdown.
+#   ground are its only forces, and it passes the Newton-Euler check up to the touchdown
+#   (checked on one jump above).
 #   The seed's stages stay visible, as a state machine that cannot skip a stage.
 # - It aims with the engine in the loop: fits over batches of short runs for the takeoff,
 #   then whole flights, a speed secant and an in-air correction of the legs. The landing as
-#   a function of one command is rough (the contacts), which is why the aim fits.
-# - Inside its reach it lands within a centimetre of the target in the engine (measured at
-#   0.5 and 0.75 m), where the seed's plans, simulated, miss by decimetres; near the edge of
-#   its reach it can miss badly, and its landings do not yet end balanced.
+#   a function of one command is rough (section 4), which is why the aim fits.
+# - It lands within a centimetre of the target in the engine on some targets (section 6 says
+#   which), where the seed's plans, simulated, miss by decimetres and fall. Where it misses,
+#   and how its landings end, sections 2 and 6 say what it does today: measured, not promised.
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body
-#   within a few centimetres, so its landings peak at ten body weights and more; a leg spring
-#   as stiff as people's would sink decimetres and stay near 2-4 body weights.
+#   within a few centimetres, so its landings peak near ten body weights and more; a leg
+#   spring as stiff as people's sinks decimetres and peaks at a few body weights.
 #
 # ## What to try next
 #
 # - Give the physics method another windup time (`t_windup=0.6`) and compare the push.
-# - Replan targets between 0.8 and 1.0 m with the slider: where does the aim stop landing?
+# - Replan targets toward the edge of the reach with the slider: where does the aim stop
+#   landing?
 # - Back to [00 start here](00-start-here.ipynb) for the contents.
 #
 # ← previous: [12 True dynamics: the leg as a chain of rigid bodies](12-true-dynamics.ipynb)

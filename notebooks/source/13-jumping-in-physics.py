@@ -39,7 +39,6 @@
 # %% tags=["setup"]
 # %matplotlib inline
 import time
-from unittest import mock
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -468,84 +467,60 @@ assert np.allclose(coef[1], v_sim, atol=0.03), (
 # %% [markdown]
 # ## 4. How the aim converges
 #
-# The jump keeps only totals of its aim (`jump.thrust.iterations` engine batches,
-# `jump.thrust.runs` engine runs), not the error after each one. To see it we listen in:
-# `unittest.mock.patch.object` swaps two functions the aim calls for wrappers that call the
-# originals and keep what they return, `engine_aim.takeoffs` (a batch of short runs from
-# rest to just after takeoff, which the takeoff aim fits) and the planner's internal
-# `engine_plan._shots` (a batch of whole flights to the touchdown, with the simulated
-# landing of each). Nothing else changes, and the engine is deterministic, so the plan must
-# come out the same as before.
-#
 # The aim has three parts (`help(engine_plan)`):
 #
 # 1. **takeoff aim**: a linear least-squares fit of the takeoff velocity and spin in three
-#    commands over the nearest runs, solved, batch after batch; one whole flight is
-#    simulated; its miss moves the aim point, and the takeoff aim runs again (at most
-#    `CORRECTIONS` = 3 times);
+#    commands over the nearest short runs (from rest to just after takeoff), solved, batch
+#    after batch; then one whole flight is simulated; its miss moves the aim point and the
+#    takeoff aim runs again (at most `CORRECTIONS` = 3 times);
 # 2. **speed secant**: three flights around the best set-point speed, a line fitted through
 #    the landings, one more flight;
 # 3. **in-air correction**: from the engine state where the legs start forward (the same for
 #    every candidate), touchdown poses with more or less hip flexion, flown to the touchdown
 #    (a flight without contacts, smooth in the pose).
+#
+# The jump records every whole flight its aim simulated, in order (`jump.thrust.aim_trace`:
+# the part, the simulated landing error, the trunk pitch at touchdown). The short takeoff
+# runs between them are counted in `jump.thrust.runs`, not recorded one by one. The aim
+# weighs the pitch too: a flight that lands closer but would come down tilted is not kept.
 
 # %%
-log = []
-real_takeoffs, real_shots = ea.takeoffs, ep._shots
+trace = jump.thrust.aim_trace
+parts = np.array([part for part, _, _ in trace])
+errors = np.array([e for _, e, _ in trace])
+pitches = np.degrees([q for _, _, q in trace])
+print(f"{len(trace)} whole flights among {jump.thrust.runs} engine runs "
+      f"({jump.thrust.iterations} batches)")
+assert len(trace) > 0 and len(trace) < jump.thrust.runs, (
+    "the aim should simulate whole flights among many more short takeoff runs")
+assert np.isclose(errors, jump.landing_error, atol=1e-9).any(), (
+    "the plan's landing must be one of the flights its aim simulated")
 
-
-def spy_takeoffs(*args, **kwargs):
-    out = real_takeoffs(*args, **kwargs)
-    log.append(("takeoff", out, args[-1]))
-    return out
-
-
-def spy_shots(*args, **kwargs):
-    out = real_shots(*args, **kwargs)
-    part = ("in-air correction" if kwargs.get("start") is not None
-            else "takeoff aim" if log and log[-1][0] == "takeoff" else "speed secant")
-    log.append((part, out, None))
-    return out
-
-
-with mock.patch.object(ea, "takeoffs", spy_takeoffs), mock.patch.object(ep, "_shots", spy_shots):
-    again = jl.plan_jump(rig, (x_show, 0.0), method="physics")
-assert np.array_equal(again.motion.com, jump.motion.com), "listening in must not change the plan"
-
-flights = [(part, s) for part, out, _ in log if part != "takeoff" for s in out]
-errors = np.array([np.nan if s is None else s.error for _, s in flights])
-batches = [out for part, out, _ in log if part == "takeoff"]
-runs = sum(len(b[0]) for b in batches) + len(flights)
-print(f"{len(batches)} takeoff batches ({sum(len(b[0]) for b in batches)} runs) and "
-      f"{len(flights)} whole flights: {runs} engine runs (the jump reports "
-      f"{jump.thrust.runs})")
-assert runs == jump.thrust.runs, "the runs recorded must be the runs the jump counts"
-assert np.isclose(np.nanmin(errors), jump.landing_error, atol=1e-9), (
-    "the plan's landing must be the best simulated flight")
-
-fig, ax = plt.subplots(figsize=(7, 3.2))
-colours = {"takeoff aim": "C0", "speed secant": "C1", "in-air correction": "C2"}
-i = np.arange(1, len(flights) + 1)
+fig, (ax, ax_p) = plt.subplots(1, 2, figsize=(10, 3.2))
+colours = {"takeoff aim": "C0", "speed secant": "C1", "in-air": "C2"}
+i = np.arange(1, len(trace) + 1)
 for part, c in colours.items():
-    sel = np.array([p == part for p, _ in flights])
+    sel = parts == part
     ax.semilogy(i[sel], 100 * errors[sel], "o", color=c, label=part)
-ax.semilogy(i, 100 * np.fmin.accumulate(np.nan_to_num(errors, nan=np.inf)), "k-", lw=1,
-            label="best so far")
+    ax_p.plot(i[sel], pitches[sel], "o", color=c, label=part)
+ax.semilogy(i, 100 * np.fmin.accumulate(errors), "k-", lw=1, label="least so far")
 ax.axhline(100 * ep.LANDING_TOLERANCE, color="0.5", ls="--", lw=0.8,
            label="LANDING_TOLERANCE")
-ax.set_xlabel("simulated whole flight, in the order the aim ran them")
 ax.set_ylabel("simulated landing error (cm)")
-ax.legend(fontsize=8)
+ax_p.axhspan(-np.degrees(ep.PITCH_TOLERANCE), np.degrees(ep.PITCH_TOLERANCE), color="0.85",
+             label="PITCH_TOLERANCE")
+ax_p.set_ylabel("trunk pitch at touchdown (°)")
+for a in (ax, ax_p):
+    a.set_xlabel("whole flight, in the order the aim ran them")
+    a.legend(fontsize=8)
 plt.tight_layout()
 plt.show()
 
 # %%
-parts = np.array([p for p, _ in flights])
-by_part = {p: np.nanmin(errors[parts == p]) for p in colours if (parts == p).any()}
+by_part = {p: errors[parts == p].min() for p in colours if (parts == p).any()}
 aim_err = errors[parts == "takeoff aim"]
-repeats = sum(any(np.array_equal(b[1], a[1]) for a in batches[:n])
-              for n, b in enumerate(batches))
 settled = bool(aim_err.size and aim_err[-1] < ep.LANDING_TOLERANCE)
+kept_pitch = pitches[np.isclose(errors, jump.landing_error, atol=1e-9)][0]
 display(Markdown(
     "The takeoff aim's whole flights miss by "
     + ", ".join(f"{100 * e:.1f}" for e in aim_err) + " cm, in turn: "
@@ -553,10 +528,10 @@ display(Markdown(
        "moving the aim point by the miss does not converge on its own here.")
     + " The best flight of each part: "
     + ", ".join(f"{p} {100 * e:.1f} cm" for p, e in by_part.items())
-    + ". The plan keeps the best flight of all."
-    + (f" {repeats} of the {len(batches)} takeoff batches repeat an earlier batch exactly; "
-       "the engine is deterministic, so they give the same takeoffs and add nothing to the fit."
-       if repeats else "")))
+    + f". The plan keeps a flight that lands {100 * jump.landing_error:.1f} cm from the target, "
+    f"its trunk tilted {abs(kept_pitch):.0f}° {'back' if kept_pitch > 0 else 'forward'} at "
+    f"touchdown (the tolerance is {np.degrees(ep.PITCH_TOLERANCE):.1f}°; a positive root "
+    "rotation about +z turns a body facing +x backward)."))
 
 # %% [markdown]
 # Why does the aim fit planes through many runs instead of taking Newton steps from finite
@@ -667,9 +642,11 @@ print(f"touchdown at {abs(v_td):.2f} m/s downward; the CoM stops {1000 * stop_ti
       f"later, {100 * depth:.1f} cm lower")
 print(f"mean force over the depth {work_mean / W:.1f} body weights (formula: "
       f"{f_bw(abs(v_td), depth, 9.81):.1f}); mean over the time {time_mean / W:.1f}")
-print(f"peak {peak_land / W:.1f} body weights over the engine steps, "
+print(f"peak {peak_land / W:.1f} body weights over the engine steps (jump.landed.peak_force), "
       f"{1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown; {peak_land_frames / W:.1f} "
       "over the frames")
+assert np.isclose(jump.landed.peak_force, peak_land / W), (
+    "the jump's own record of its landing peak (jump.landed.peak_force) is the steps' peak")
 assert np.abs(com_drop - mine).max() < 2e-3, (
     "the force record, integrated, must give back the engine's CoM within 2 mm")
 assert abs(work_mean / W - f_bw(abs(v_td), depth, 9.81)) < 0.02 * work_mean / W, (

@@ -645,6 +645,8 @@ print(f"mean force over the depth {work_mean / W:.1f} body weights (formula: "
 print(f"peak {peak_land / W:.1f} body weights over the engine steps (jump.landed.peak_force), "
       f"{1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown; {peak_land_frames / W:.1f} "
       "over the frames")
+assert depth < 0.1 and peak_land / W > 5, (
+    "the summary says the engine stops the body within centimetres, at several body weights")
 assert np.isclose(jump.landed.peak_force, peak_land / W), (
     "the jump's own record of its landing peak (jump.landed.peak_force) is the steps' peak")
 assert np.abs(com_drop - mine).max() < 2e-3, (

@@ -139,3 +139,15 @@ def test_the_aim_records_every_flight_it_simulated(jump):
     assert np.all(np.isfinite(errors)) and np.all(errors >= 0)
     # the jump is the best flight's run again (the engine is deterministic)
     assert errors.min() == pytest.approx(jump.landing_error, abs=0.01)
+
+
+def test_the_jumps_simulation_carries_the_jumps_events(jump):
+    # the official run's own detector would take the feet's settling bounce for a flight
+    sim = jump.options["simulation"]
+    assert sim.takeoff_time == pytest.approx(jump.t_takeoff)
+    assert sim.touchdown_time == pytest.approx(jump.t_touchdown)
+    assert sim.landing_error == pytest.approx(jump.landing_error)
+    assert sim.motion is jump.motion
+    assert jump.thrust.residual >= 0.0 and np.isfinite(jump.thrust.residual)
+    assert jump.thrust.corrections == sum(p == "takeoff aim" for p, _, _ in
+                                          jump.thrust.aim_trace) - 1

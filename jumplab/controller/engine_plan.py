@@ -121,9 +121,9 @@ class EngineThrust:
 
     Attributes
     ----------
-    commands : ndarray, shape (3,)
+    commands : ndarray, shape (4,)
         Trunk lean added to the crouch's (rad), the set point's speed at leg extension (m/s),
-        the trunk lean at leg extension (rad).
+        the trunk lean at leg extension (rad), the push line's elevation (rad).
     spin : float
         Whole-body angular momentum about the CoM at takeoff, kg m²/s.
     t_thrust : float
@@ -135,9 +135,10 @@ class EngineThrust:
     runs : int
         Engine runs of the aim.
     residual : float
-        Takeoff-velocity residual of the last aim, m/s.
+        Takeoff-velocity residual of the kept push's aim, m/s (against the velocity its aim
+        point asked).
     corrections : int
-        Aims again on the simulated landing.
+        Aims again on the simulated landing (takeoff aims after the first).
     pelvis0 : ndarray, shape (dim,)
     lean : float
     aim_trace : tuple of (str, float, float)
@@ -437,6 +438,12 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     return out
 
 
+def _score(shot) -> float:
+    """What the aim minimises over whole flights: the landing error (m) plus
+    :data:`PITCH_WEIGHT` per radian of touchdown pitch beyond :data:`PITCH_TOLERANCE`."""
+    return shot.error + PITCH_WEIGHT * max(abs(shot.pitch - PITCH_WANT) - PITCH_TOLERANCE, 0.0)
+
+
 def _fit_solve(pts, want, ref, limit, scale):
     """Fit outputs ``pts[:, 3:]`` linearly in commands ``pts[:, :3]`` over the rows nearest
     ``want`` (least squares, which also smooths the contacts' noise) and solve for ``want``
@@ -457,13 +464,15 @@ PROBE = np.array([0.08, 0.4, 0.12])
 STEP_LIMIT = np.array([0.15, 1.5, 0.3])
 
 
-def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, seen=None):
+def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, seen=None,
+                 memo=None):
     """The three commands aimed on the takeoff state (short engine runs, batched): the takeoff
     velocity at ``path_v(c0)`` and the angular momentum at ``spin``, by a local linear fit
     over the nearest runs, solved batch after batch. Returns (commands (4,), takeoff
     velocity, spin, runs, rounds, seen)."""
     u0 = np.asarray(u0, float)
     seen = [] if seen is None else seen
+    memo = {} if memo is None else memo          # command → takeoff, over every aim
     scale = np.array([1.0, 1.0, SPIN_SCALE])
     best, best_score = None, np.inf
     runs = 0
@@ -481,8 +490,15 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         cmds = np.repeat(u0[None], len(batch), axis=0)
         cmds[:, :3] = np.array(batch)
         cmds = np.clip(cmds, ea.LOWER, ea.UPPER)
-        t_off, c0, v0, lz = ea.takeoffs(runner, model, state0, times, crouch, tw, cmds)
-        runs += cmds.shape[0]
+        # the engine is deterministic: a command it has already run is looked up, not rerun
+        keys = [tuple(float(x) for x in c) for c in cmds]
+        todo = [i for i, k in enumerate(keys) if k not in memo]
+        if todo:
+            out = ea.takeoffs(runner, model, state0, times, crouch, tw, cmds[todo])
+            for j, i in enumerate(todo):
+                memo[keys[i]] = tuple(o[j] for o in out)
+            runs += len(todo)
+        t_off, c0, v0, lz = (np.array([memo[k][f] for k in keys]) for f in range(4))
         for c, t, c_, v_, l_ in zip(cmds, t_off, c0, v0, lz, strict=True):
             if not np.isfinite(t):
                 continue
@@ -515,6 +531,7 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
     best, best_score = None, np.inf
     runs, rounds = 0, 0
     seen = None
+    memo: dict = {}
     u = np.asarray(u0, float)
     shift = np.zeros(model.dim)
     aim_path = path
@@ -523,7 +540,7 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
             return np.asarray(p.velocity_from(p.takeoff_com if c0 is None else c0))[:2]
 
         u_new, v_pred, l_pred, r, k, seen = _aim_takeoff(
-            runner, model, state0, times, crouch, tw, u, path_v, spin, seen)
+            runner, model, state0, times, crouch, tw, u, path_v, spin, seen, memo)
         runs += r
         rounds += k
         if u_new is None:
@@ -534,10 +551,11 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
         runs += 1
         if shot is None:
             break
-        score = shot.error + PITCH_WEIGHT * max(abs(shot.pitch - PITCH_WANT) - PITCH_TOLERANCE,
-                                                0.0)
+        score = _score(shot)
         if score < best_score:
-            best, best_score = dataclasses.replace(shot, spin=l_pred), score
+            residual = float(np.linalg.norm(shot.takeoff_velocity[:2]
+                                            - path_v(shot.takeoff_com)))
+            best, best_score = dataclasses.replace(shot, spin=l_pred, residual=residual), score
         if shot.error < LANDING_TOLERANCE and abs(shot.pitch - PITCH_WANT) < PITCH_TOLERANCE:
             break
         miss = shot.landing - tgt
@@ -591,8 +609,9 @@ def _aim_flight(runner, model, times, tw, crouch, best, tgt, air, trace=None):
                 continue
             pts.append((h, float((sh.landing - tgt) @ direction)))
             if sh.error < best.error:
-                best, best_air = dataclasses.replace(sh, k_sw=best.k_sw,
-                                                     state_sw=best.state_sw), a
+                best, best_air = dataclasses.replace(sh, k_sw=best.k_sw, state_sw=best.state_sw,
+                                                     spin=best.spin,
+                                                     residual=best.residual), a
         if best.error < 0.3 * LANDING_TOLERANCE:
             break
         p = np.array(pts)
@@ -621,7 +640,7 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air, trac
         if sh is not None:
             pts.append((float(c[1]), float((sh.landing - tgt) @ direction)))
             if sh.error < best.error and abs(sh.pitch - PITCH_WANT) < 2 * PITCH_TOLERANCE:
-                best = sh
+                best = dataclasses.replace(sh, spin=best.spin, residual=best.residual)
     runs = 3
     p = np.array(pts)
     if p.shape[0] >= 2 and np.ptp(p[:, 0]) > 0:
@@ -634,7 +653,7 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air, trac
             runs += 1
             if sh is not None and sh.error < best.error and \
                     abs(sh.pitch - PITCH_WANT) < 2 * PITCH_TOLERANCE:
-                best = sh
+                best = dataclasses.replace(sh, spin=best.spin, residual=best.residual)
     return best, runs
 
 
@@ -831,7 +850,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     k_td, landing, state_td = best.k_td, best.landing, best.state_td
     predicted = ea.touchdown_point(aim_r.takeoff_com, aim_r.takeoff_velocity, ground_y,
                                    offset, g)[0]
-    iterations, corrections = rounds, rounds - 1
+    iterations = rounds
 
     # ------------------------------------------------------------ 5. landing
     stage = advance(stage, Stage.LANDING)
@@ -852,6 +871,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     c_off = aim_r.takeoff_com
     t_air_sim = t_td - t_off
     error = float(np.linalg.norm(landing - tgt))
+    corrections = max(sum(p == "takeoff aim" for p, _, _ in trace) - 1, 0)
     thrust = EngineThrust(
         commands=aim_r.commands.copy(), spin=float(aim_r.spin), t_thrust=float(t_off - tw),
         takeoff_com=c_off, takeoff_velocity=np.asarray(v_off, float), iterations=iterations,
@@ -859,6 +879,13 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         pelvis0=win.pelvis.copy(), lean=float(win.lean),
         aim_trace=tuple((p, float(e), float(q)) for p, e, q in trace))
     flight = EngineFlight(float(t_air_sim), landing.copy(), predicted)
+    # the jump's Simulation carries the jump's events (the engine steps the aim found), not
+    # the first contact gap its own detector would take for a flight: the standing feet
+    # settle into the soft floor from rest with a bounce of about 20 ms
+    sim = dataclasses.replace(sim, motion=motion, takeoff_time=float(t_off),
+                              takeoff_velocity=np.asarray(v_off, float).copy(),
+                              touchdown_time=float(t_td), touchdown=landing.copy(),
+                              landing=landing.copy(), landing_error=error)
     after_td = sim.step_grf[int(round(float(times[k_td]) / dt)):, 1]
     landed = dataclasses.replace(
         landed, balanced=bool(sim.balanced), fell=bool(sim.fell),

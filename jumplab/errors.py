@@ -33,6 +33,12 @@ class RigError(JumpLabError):
         super().__init__(f"rig field {field!r}: {message}")
 
 
+def _metres(v: np.ndarray) -> str:
+    """A point in metres, to the millimetre, with no scientific notation or minus zero:
+    ``(0.867, 0.000)``."""
+    return "(" + ", ".join(f"{x:.3f}" for x in np.round(v, 3) + 0.0) + ")"
+
+
 class UnreachableTargetError(JumpLabError):
     """The target lies beyond what the character's muscles can reach.
 
@@ -50,8 +56,7 @@ class UnreachableTargetError(JumpLabError):
         self.target = np.asarray(target, dtype=float)
         self.farthest = np.asarray(farthest, dtype=float)
         self.max_speed = float(max_speed)
-        t = np.array2string(self.target, precision=3, separator=", ")
-        f = np.array2string(self.farthest, precision=3, separator=", ")
+        t, f = (_metres(v) for v in (self.target, self.farthest))
         msg = (
             f"target {t} is out of reach: with a takeoff speed of at most "
             f"{self.max_speed:.3f} m/s the farthest point in that direction is {f}"

@@ -222,11 +222,15 @@ class Panel:
     def _readout_html(self) -> str:
         parts = []
         for key, fmt in self.readout:
-            if key in self.result:
-                try:
-                    parts.append(fmt.format(self.result[key]))
-                except (TypeError, ValueError):
-                    parts.append(f"{key} = {self.result[key]}")
+            if key not in self.result or key == "message":    # the message: in bold below
+                continue
+            value = self.result[key]
+            if isinstance(value, float) and not np.isfinite(value):
+                continue                   # no value (a refused target): no line, not "nan"
+            try:
+                parts.append(fmt.format(value))
+            except (TypeError, ValueError):
+                parts.append(f"{key} = {value}")
         if "message" in self.result and self.result["message"]:
             parts.append(f"<b>{self.result['message']}</b>")
         return "<br>".join(parts)

@@ -698,6 +698,22 @@ class Rig:
         return self._ancestors[self.index(name)] > 0
 
     @cached_property
+    def feet(self) -> np.ndarray:
+        """Mask of the joints in the feet (each leg's ankle and every joint below it),
+        shape (n_joints,) bool: what stands on the floor; the rest is what a fall lands on.
+
+        >>> import jumplab as jl
+        >>> rig = jl.humanoid_2d()
+        >>> [n for n, m in zip(rig.names, rig.feet) if m]
+        ['ankle_l', 'toe_l', 'ankle_r', 'toe_r']
+        """
+        feet = np.zeros(self.n_joints, dtype=bool)
+        for leg in self.legs:
+            feet |= self.subtree(leg.ankle)
+        feet.setflags(write=False)
+        return feet
+
+    @cached_property
     def _contact_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         idx = np.array([self._index[c.joint] for c in self.contacts], dtype=int)
         pts = np.array([c.point for c in self.contacts], dtype=float).reshape(-1, self.dim)

@@ -283,10 +283,7 @@ def test_simulated_flight_passes_the_physics_check():
 
 
 def _lowest_outside_the_feet(motion) -> float:
-    rig = motion.rig
-    feet = np.zeros(rig.n_joints, bool)
-    for leg in rig.legs:
-        feet |= rig.subtree(leg.ankle)
+    feet = motion.rig.feet
     return float(min(motion.positions[:, ~feet, 1].min(), motion.tips[:, ~feet, 1].min()))
 
 

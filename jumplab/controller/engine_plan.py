@@ -685,9 +685,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     qp = _state_qpos(runner, run.state[:, ::step])
     a, rp, rr = em.pose(qp)
     kin = rig.fk(a, rp, rr)
-    feet = np.zeros(rig.n_joints, bool)
-    for leg in rig.legs:
-        feet |= rig.subtree(leg.ankle)
+    feet = rig.feet
     low = np.minimum(kin.positions[..., ~feet, 1].min(-1), kin.tips[..., ~feet, 1].min(-1))
     fell = (low < FALL_CLEARANCE).any(-1) | (run.com[:, ::step, 1] < 0.3 * rig.height).any(-1)
     com_end = run.com[:, -1]

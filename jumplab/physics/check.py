@@ -363,10 +363,7 @@ def _limb_points(motion: Any) -> np.ndarray:
     """(n, k, dim): the joints and limb tips outside the feet (the subtrees of the legs'
     ankles), the points a fallen body rests on."""
     rig = motion.rig
-    feet = np.zeros(rig.n_joints, bool)
-    for leg in getattr(rig, "legs", ()):
-        feet |= rig.subtree(leg.ankle)
-    keep = ~feet
+    keep = ~rig.feet
     keep[0] = keep[0] and rig.n_joints > 1
     pos = np.asarray(motion.positions, dtype=float)[:, keep]
     tips = np.asarray(motion.tips, dtype=float)[:, keep]

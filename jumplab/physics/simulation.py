@@ -679,9 +679,7 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
     landing_error = float(np.linalg.norm(landing - target))
 
     # fall: a non-foot point down, or the CoM low
-    feet = np.zeros(rig.n_joints, bool)
-    for leg in rig.legs:
-        feet |= rig.subtree(leg.ankle)
+    feet = rig.feet
     low = np.minimum(sim_motion.positions[:, ~feet, 1].min(1),
                      sim_motion.tips[:, ~feet, 1].min(1))
     down = (low < FALL_CLEARANCE) | (sim_motion.com[:, 1] < FALL_COM_FRACTION * rig.height)

@@ -101,6 +101,8 @@ def test_vertical_jump_is_planned_by_apex(rig):
     (dict(target=(float("nan"), 0.0)), "finite"),
     (dict(target=(1.0, 0.0, 0.0)), "components"),
     (dict(target=(0.5, 0.0), t_air=0.5, apex_height=0.3), "not both"),
+    (dict(target=(0.5, 0.0), t_air=0.1), "between 0.2 and 3 s"),
+    (dict(target=(0.5, 0.0), t_air=3.5), "between 0.2 and 3 s"),
     (dict(target=(0.5, 0.0), t_windup=0.01), "t_windup"),
     (dict(target=(0.5, 0.0), fps=5), "fps"),
     (dict(target=(0.5, 0.0), initial_velocity=(1.0, 0.0)), "at rest"),

@@ -53,8 +53,11 @@ SPIN_WEIGHT = 0.02
 SPIN_TOLERANCE = 1.0
 #: Wanted horizontal takeoff speed (m/s) below which the aim may start from the steep push.
 BACKWARD_BELOW = 0.35
-#: A flight shorter than this (s) is a foot skipping during the push, not the takeoff.
-MIN_AIR = 0.02
+#: A flight shorter than this (s) is a foot skipping during the push, not the takeoff. The
+#: shortest jump the method plans flies about 0.3 s; a push that rocks onto its heels can skip
+#: for 20-40 ms first (measured on a 0.7 m target, where the jump's "flight" was a 34 ms skip
+#: followed by the rest of the push).
+MIN_AIR = 0.1
 
 
 def air_time_rule(delta, g: float, min_elevation: float = MIN_ELEVATION) -> float:

@@ -219,9 +219,10 @@ def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g
                            f"apex_height={apex_height!r})")
     if t_air is not None:
         check_positive("t_air", t_air)
-        if float(t_air) > 3.0:
-            raise JumpLabError(f"t_air must be at most 3 s for the physics method, got "
-                               f"{t_air!r}")
+        if not 2.0 * ea.MIN_AIR <= float(t_air) <= 3.0:
+            raise JumpLabError(f"t_air must be between {2.0 * ea.MIN_AIR:g} and 3 s for the "
+                               f"physics method (a shorter flight is a skip of the feet to "
+                               f"the engine's takeoff test), got {t_air!r}")
     if apex_height is not None:
         check_positive("apex_height", apex_height, "m")
     tw = DEFAULT_T_WINDUP if t_windup is None else check_positive("t_windup", t_windup)

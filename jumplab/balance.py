@@ -39,6 +39,7 @@ __all__ = [
     "inside_polygon",
     "balance_error",
     "balance_margin",
+    "capture_point",
     "is_balanced",
     "BalancePrism",
     "balance_prism",
@@ -228,6 +229,21 @@ def balance_margin(com, contact_points, method: Method = "hull", mask=None) -> n
         d = np.minimum(d.min(-1), box)
         return d
     return d.min(-1)
+
+
+def capture_point(x, v, h, g: float = 9.81) -> np.ndarray:
+    """The inverted pendulum's capture point ξ = x + v √(h / g), m: where a CoM at height ``h``
+    (m) moving at ``v`` (m/s) along the ground from ``x`` (m) comes to rest when the ground
+    force passes through ξ. Any matching shapes ``(...)``.
+
+    >>> round(float(capture_point(0.5, 1.0, 0.981)), 6)
+    0.816228
+    """
+    h = np.asarray(h, dtype=float)
+    if np.any(h <= 0) or not g > 0:
+        raise JumpLabError(f"the capture point needs a CoM height above the ground and g > 0, "
+                           f"got h = {np.min(h)!r} m, g = {g!r} m/s^2")
+    return np.asarray(x, dtype=float) + np.asarray(v, dtype=float) * np.sqrt(h / g)
 
 
 def inside_polygon(polygon, points, tol: float = 1e-9) -> np.ndarray:

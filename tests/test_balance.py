@@ -170,3 +170,21 @@ def test_com_must_match_the_contacts():
         bal.inside_polygon(poly, [np.nan, 0.0])
     with pytest.raises(jl.JumpLabError, match="finite"):
         bal.ground_projection([0.0, np.inf])
+
+
+def test_capture_point_stops_the_linear_inverted_pendulum():
+    # x'' = (g / h) (x - p) with the ground force through p = xi: x - xi decays, so the CoM
+    # comes to rest over xi; any other p sends it away
+    g, h, x0, v0 = 9.81, 0.9, 0.1, 0.8
+    xi = float(bal.capture_point(x0, v0, h, g))
+    w = np.sqrt(g / h)
+    t = np.linspace(0.0, 3.0, 7)
+    x = xi + (x0 - xi) * np.exp(-w * t)            # the solution with p = xi
+    v = -w * (x0 - xi) * np.exp(-w * t)
+    assert v[0] == pytest.approx(v0) and x[-1] == pytest.approx(xi, abs=1e-3)
+    np.testing.assert_allclose(bal.capture_point(x, v, h, g), xi)
+
+
+def test_capture_point_refuses_a_com_on_the_floor():
+    with pytest.raises(jl.JumpLabError, match="height above the ground"):
+        bal.capture_point(0.0, 1.0, 0.0)

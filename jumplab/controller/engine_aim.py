@@ -318,7 +318,7 @@ def _table(rig, g: float, fps: float, t_windup: float) -> CommandTable:
     crouch = Crouch(p, float(lean[0]), float(ALPHA))
     times = np.arange(int(round((t_windup + 0.8) / runner.dt)) + 1) * runner.dt
     rows = np.array([(e, sp, d, np.radians(a)) for e in (-0.2, 0.1, 0.4) for sp in (2.5, 4.5)
-                     for d in (-0.3, 0.0, 0.3) for a in (70.0, 115.0)])
+                     for d in (-0.9, -0.6, -0.3, 0.0, 0.3) for a in (70.0, 115.0)])
     u = rows.copy()
     u[:, 2] = crouch.lean + rows[:, 0] + rows[:, 2]
     s0 = runner.initial_state(rig.rest_pose())

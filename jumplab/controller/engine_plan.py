@@ -40,6 +40,11 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    flexion.
 5. **Landing**: from the simulated touchdown state, a batch of absorbing crouches (depth,
    lean, duration) is simulated and the one that ends standing balanced and stillest is kept.
+   Then the landing runs with feedback (:func:`_landing_feedback`, a receding horizon): every
+   :data:`FEEDBACK_CHUNK` s the engine predicts, from the body's state, the crouch with
+   set-point offsets of the ankles, knees, hips and spine moved either way, and the one whose
+   capture point ends deepest inside the feet (still, upright, not fallen) is kept for the
+   next chunk. The kept controls are replayed in the official run.
 
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
@@ -108,6 +113,22 @@ FLIGHT_ROUNDS = 3
 #: Landing metres one radian of touchdown pitch beyond the tolerance is worth in the choice
 #: (a trunk pitched 0.3 rad at touchdown topples the landing: as bad as a 0.3 m miss).
 PITCH_WEIGHT = 1.0
+#: The landing's feedback (:func:`_landing_feedback`): how far ahead each round simulates (s),
+#: how much of the best candidate it keeps before it looks again (s), and until when after
+#: the touchdown it keeps looking (s).
+FEEDBACK_HORIZON = 0.5
+FEEDBACK_CHUNK = 0.1
+FEEDBACK_UNTIL = 0.8
+#: The feedback's candidate steps of the set-point offsets of the ankles, knees, hips and
+#: spine, rad: each round tries the current offsets and each one moved by ± its step.
+FEEDBACK_STEPS = (0.1, 0.15, 0.15, 0.15)
+#: Time over which a round's new offsets blend in, s.
+FEEDBACK_BLEND = 0.03
+#: What a round minimises at its horizon: minus the capture point's margin inside the feet
+#: (m), plus these weights times the CoM's speed (m/s) and the trunk's pitch (rad); a
+#: candidate that falls within the horizon scores 1000 more.
+FEEDBACK_SPEED_WEIGHT = 0.3
+FEEDBACK_PITCH_WEIGHT = 0.1
 #: Delay after the set point's push ends before the legs come forward, s.
 SWING_DELAY = 0.05
 #: Share of the CoM's kinetic energy the segments carry relative to the CoM at takeoff when
@@ -198,6 +219,11 @@ class EngineLanding:
     candidates : int
     peak_force : float
         Largest vertical ground force after touchdown in the jump's run, body weights.
+    feedback_rounds : int
+        Rounds of the landing's feedback (:func:`_landing_feedback`).
+    offsets : ndarray, shape (4,)
+        The set-point offsets of the ankles, knees, hips and spine the feedback ended with,
+        rad.
     """
 
     depth: float
@@ -207,6 +233,8 @@ class EngineLanding:
     fell: bool
     candidates: int
     peak_force: float = float("nan")
+    feedback_rounds: int = 0
+    offsets: np.ndarray = None
 
 
 def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g,
@@ -704,6 +732,90 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
                                     bool(fell[i]), b)
 
 
+def _landing_outcome(runner, model, run):
+    """Per candidate of a landing batch ``run``: whether it fell (a non-foot point or the CoM
+    low at any frame), and at its last step the capture point's margin inside the feet (m),
+    the CoM's speed (m/s) and the trunk's pitch (rad)."""
+    from ..physics.simulation import FALL_CLEARANCE
+
+    rig = model.rig
+    em = runner.em
+    step = runner.per_frame
+    qp = _state_qpos(runner, run.state[:, ::step])
+    a, rp, rr = em.pose(qp)
+    kin = rig.fk(a, rp, rr)
+    feet = rig.feet
+    low = np.minimum(kin.positions[..., ~feet, 1].min(-1), kin.tips[..., ~feet, 1].min(-1))
+    fell = (low < FALL_CLEARANCE).any(-1) | (run.com[:, ::step, 1] < 0.3 * rig.height).any(-1)
+    com = run.com[:, -1]
+    v = run.com_velocity[:, -1]
+    pts = rig.contact_points(a[:, -1], rp[:, -1], rr[:, -1])
+    touching = pts[..., 1] < 0.01 + pts[..., 1].min(-1, keepdims=True)
+    xi = com.copy()
+    xi[:, 0] = balance.capture_point(com[:, 0], v[:, 0], np.maximum(com[:, 1], 0.3),
+                                     float(-runner.model.opt.gravity[2]))
+    margin = balance.balance_margin(xi, pts, mask=touching)
+    spine = rig.dof_names.index("spine.flex") if "spine.flex" in rig.dof_names else None
+    pitch = rr[:, -1] - (a[:, -1, spine] if spine is not None else 0.0)
+    return fell, margin, np.linalg.norm(v, axis=-1), pitch
+
+
+def _landing_feedback(runner, model, state_td, k_td, times, ref):
+    """Stage 5's feedback: from the touchdown state, every :data:`FEEDBACK_CHUNK` s until
+    :data:`FEEDBACK_UNTIL`, a batch of the landing's reference with set-point offsets of the
+    ankles, knees, hips and spine (the current ones and each moved by ± its
+    :data:`FEEDBACK_STEPS`) is simulated :data:`FEEDBACK_HORIZON` ahead from the state the
+    kept candidates reached; the best by :data:`FEEDBACK_SPEED_WEIGHT` and
+    :data:`FEEDBACK_PITCH_WEIGHT` over the capture point's margin (no fall first) keeps its
+    offsets, and its first chunk is the landing's. What the body does decides the next
+    offsets: it is feedback through the engine's own prediction (a receding horizon).
+
+    Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets (4,))."""
+    rig = model.rig
+    dofs = [et._dofs(rig, "ankle"), et._dofs(rig, "knee"), et._dofs(rig, "hip"),
+            [rig.dof_names.index("spine.flex")] if "spine.flex" in rig.dof_names else []]
+    dt = runner.dt
+    n = times.shape[0]
+    n_h = max(int(round(FEEDBACK_HORIZON / dt)), 2)
+    n_c = max(int(round(FEEDBACK_CHUNK / dt)), 1)
+    k_until = k_td + int(round(FEEDBACK_UNTIL / dt))
+    steps = np.asarray(FEEDBACK_STEPS, float)
+    moves = [np.zeros(4)] + [sgn * steps[i] * np.eye(4)[i] for i in range(4) for sgn in (-1, 1)]
+    offsets = np.zeros(4)
+    k, state = k_td, state_td
+    kept, rounds = [], 0
+
+    def shifted(angles, start, new):
+        out = angles.copy()
+        if new is None:
+            for i, d in enumerate(dofs):
+                out[:, d] += start[i]
+            return out
+        w = et.smoothstep(np.arange(angles.shape[0]) * dt / FEEDBACK_BLEND)[:, None]
+        for i, d in enumerate(dofs):
+            out[:, d] += start[i] + w * (new[i] - start[i])
+        return out
+
+    while k < k_until and k + n_c < n:
+        end = min(n, k + n_h)
+        batch = np.clip(np.array([shifted(ref[k:end], offsets, offsets + mv) for mv in moves]),
+                        rig.limits[:, 0], rig.limits[:, 1])
+        ctrl = runner.controls(batch, times[k:end], float(times[-1]))
+        run = runner.run(state, ctrl)
+        fell, margin, speed, pitch = _landing_outcome(runner, model, run)
+        score = (-margin + FEEDBACK_SPEED_WEIGHT * speed + FEEDBACK_PITCH_WEIGHT * np.abs(pitch)
+                 + 1e3 * fell)
+        b = int(np.argmin(score))
+        offsets = offsets + moves[b]
+        kept.append(ctrl[b, :n_c])
+        state = run.state[b, n_c - 1]
+        k += n_c
+        rounds += 1
+    tail = np.clip(shifted(ref[k:], offsets, None), rig.limits[:, 0], rig.limits[:, 1])
+    kept.append(runner.controls(tail[None], times[k:], float(times[-1]))[0])
+    return np.concatenate(kept), rounds, offsets
+
+
 def _stages(sim, tw: float, t_off: float, t_td: float):
     """The official run's motion with the stages of the jump: WINDUP before ``tw``, THRUST
     to the takeoff, IN_AIR to the touchdown, LANDING after; ``on_ground`` from the engine's
@@ -860,11 +972,13 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     times = np.arange(n_steps) * dt
     ref, landed = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r,
                                   air)
+    recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times, ref)
+    landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
 
     # ------------------------------------------------------------ the official run
     sim = sim_mod._run(rig, rig.rest_pose(), t0=0.0, duration=(n_frames - 1) / fps, fps=fps,
                        control="track", reference=(times, ref), target=tgt, g=g, jump=None,
-                       options={})
+                       options={}, controls_from=(k_td, recorded))
     motion, t_off, t_td = _stages(sim, tw, aim_r.takeoff_time, float(times[k_td]))
     v_off = aim_r.takeoff_velocity
     c_off = aim_r.takeoff_com

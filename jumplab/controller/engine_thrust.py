@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import balance
 from ..errors import JumpLabError
 from ..physics import mjcf
 
@@ -110,7 +111,8 @@ def capture_pose(model, vx: float, g: float = 9.81) -> np.ndarray:
     rig = model.rig
     h = float(model.standing_com[1])
     v = max(float(vx), 0.0)
-    want = v * np.sqrt(h / g) + CAPTURE_MARGIN * min(v / CAPTURE_SPEED, 1.0)
+    want = float(balance.capture_point(0.0, v, h, g)) + CAPTURE_MARGIN * min(v / CAPTURE_SPEED,
+                                                                         1.0)
     hips = np.linspace(0.1, 1.4, 27)
     poses = np.array([flight_pose(rig, hip=a, knee=0.3 + 0.5 * a) for a in hips])
     root = np.broadcast_to(model.standing_pelvis, (hips.size, model.dim))

@@ -536,9 +536,12 @@ def balance_centroid(rig, angles, root_position, root_rotation) -> np.ndarray:
 
 
 def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, reference,
-         target: np.ndarray, g: float, jump, options: dict) -> Simulation:
+         target: np.ndarray, g: float, jump, options: dict,
+         controls_from: tuple | None = None) -> Simulation:
     """The engine run behind :func:`simulate` and :func:`drop`: from ``pose`` at rest, PD on
-    ``reference = (times, angles)`` (None: hold the start pose) or the springs alone."""
+    ``reference = (times, angles)`` (None: hold the start pose) or the springs alone;
+    ``controls_from = (k, controls (m, nu))`` replaces the actuator controls of steps k to
+    k + m by a controller's record (the physics method's landing feedback), replayed."""
     from .. import balance
     from ..motion import Motion
 
@@ -593,6 +596,10 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
         ctrl = np.broadcast_to(em.control(q0), (n_steps, rig.n_dof))
     control_seq = np.zeros((1, n_steps, model.nu))
     control_seq[0][:, em.actuator] = ctrl
+    if controls_from is not None:
+        k_from, recorded = int(controls_from[0]), np.asarray(controls_from[1], float)
+        m = max(min(recorded.shape[0], n_steps - k_from), 0)
+        control_seq[0, k_from:k_from + m] = recorded[:m]
 
     data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)].number = 0
     state, sens = rollout.rollout(model, data, state0[None], control_seq)

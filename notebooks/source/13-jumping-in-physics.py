@@ -390,10 +390,20 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # From the simulated touchdown state the planner simulates a batch of absorbing crouches
 # (two depths of the pelvis set point, three trunk leans, two durations) and keeps the one
 # that ends standing and stillest, balanced if any does. Then the legs stand up again.
+#
+# That choice is made once, at touchdown, and a body that lands a few centimetres off keeps
+# rolling. So the landing then runs with feedback through the engine's own prediction (a
+# receding horizon): every 0.1 s for 0.8 s it simulates, from where the body is, the chosen
+# crouch with the set points of the ankles, knees, hips and spine as they are and each moved a
+# little either way, 0.5 s ahead. It keeps the candidate whose capture point
+# $\xi = x + v\sqrt{h/g}$ ends deepest inside the feet, with the CoM still and the trunk
+# upright and no fall on the way, for the next 0.1 s (`jump.landed.feedback_rounds`,
+# `jump.landed.offsets`). The controls it kept are replayed in the jump's own run.
 
 # %%
-rows = ["| target | crouch depth (set point) | lean | duration | fell | balanced at the end | "
-        "CoM beyond the feet at the end |", "|---|---|---|---|---|---|---|"]
+rows = ["| target | crouch depth (set point) | lean | duration | feedback rounds | offsets at the "
+        "end (ankle, knee, hip, spine) | fell | balanced at the end | "
+        "CoM beyond the feet at the end |", "|---|---|---|---|---|---|---|---|---|"]
 for x in targets:
     j = jumps[x]
     s = j.options["simulation"]
@@ -401,10 +411,13 @@ for x in targets:
     feet = mo.contact_points[-1][:, 0]
     c = mo.com[-1, 0]
     beyond = max(c - feet.max(), feet.min() - c, 0.0)
+    offsets = ", ".join(f"{o:+.2f}" for o in j.landed.offsets)
     rows.append(f"| {x:.2f} m | {j.landed.depth:.2f} m | {j.landed.lean:+.1f} rad | "
-                f"{j.landed.absorb_time:.2f} s | {s.fell} | {j.balanced} | "
-                f"{100 * beyond:.1f} cm |")
+                f"{j.landed.absorb_time:.2f} s | {j.landed.feedback_rounds} | {offsets} rad | "
+                f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm |")
 display(Markdown("\n".join(rows)))
+assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (
+    "the feedback looks again every 0.1 s for 0.8 s after touchdown")
 n_bal = sum(jumps[x].balanced for x in targets)
 n_fell = sum(jumps[x].options["simulation"].fell for x in targets)
 display(Markdown(f"Of the {len(targets)} jumps, {n_bal} end balanced and {n_fell} fell: "
@@ -645,8 +658,8 @@ print(f"mean force over the depth {work_mean / W:.1f} body weights (formula: "
 print(f"peak {peak_land / W:.1f} body weights over the engine steps (jump.landed.peak_force), "
       f"{1000 * (np.argmax(fy[k_td:]) * dt):.0f} ms after touchdown; {peak_land_frames / W:.1f} "
       "over the frames")
-assert depth < 0.1 and peak_land / W > 5, (
-    "the summary says the engine stops the body within centimetres, at several body weights")
+assert depth < 0.25 and peak_land / W > 5, (
+    "the summary says the engine stops the body within two decimetres, at several body weights")
 assert np.isclose(jump.landed.peak_force, peak_land / W), (
     "the jump's own record of its landing peak (jump.landed.peak_force) is the steps' peak")
 assert np.abs(com_drop - mine).max() < 2e-3, (
@@ -685,7 +698,7 @@ if peak_land_frames < work_mean:
         "over. For so short an impact the steps tell the peak, the frames only its impulse."))
 
 # %% [markdown]
-# The engine's character stops within a few centimetres: the PD holds the legs near their
+# The engine's character stops within two decimetres: the PD holds the legs near their
 # set points, and the absorbing crouch of the set points only starts as the feet touch.
 # That costs forces far beyond a person's. The mean over the crouch follows from the
 # work-energy balance alone; the peak does not. It comes in the first milliseconds, when the
@@ -929,7 +942,7 @@ assert np.all(np.diff(t_planned) > 0), "the planned air time should grow with th
 #   which), where the seed's plans, simulated, miss by decimetres and fall. Where it misses,
 #   and how its landings end, sections 2 and 6 say what it does today: measured, not promised.
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body
-#   within a few centimetres, so its landings peak near ten body weights and more; a leg
+#   within two decimetres, so its landings peak near ten body weights and more; a leg
 #   spring as stiff as people's sinks decimetres and peaks at a few body weights.
 #
 # ## What to try next

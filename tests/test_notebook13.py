@@ -84,6 +84,9 @@ def test_replan_panel(physics_jump):
     p.set(x=1.2)
     assert "refused" in p.result["message"] and "farthest" in p.result["message"]
     assert np.isnan(p.result["landing_error"])
+    # the figure no longer shows the last jump: the refused target and the farthest point
+    assert "refused" in p.ax_pose.get_title() and not p.ax_pose.lines[1:]
+    assert "1.030 m" in p.ax_force.texts[0].get_text()
 
 
 def test_push_and_landing_peaks(physics_jump):

@@ -275,3 +275,14 @@ def test_trame_setup_drops_only_the_failed_wasm_download_message():
     assert not jpv._wasm_download_failed(record("Task exception was never retrieved\n"
                                                 "future: <Task coro=<setup_wasm_directory()>"))
     assert jpv._wasm_download_failed(record("Task exception was never retrieved: other"))
+
+
+@pytest.mark.parametrize("marker, drawn", [("x", True), ("+", True), ("o", False)])
+def test_a_line_marker_is_drawn_with_a_line(marker, drawn):
+    # a cross is all lines: with no line width (what filled markers get) it does not show
+    import matplotlib.pyplot as plt
+
+    scene = viz.make_scene(2, "mpl")
+    h = scene.points([[0.5, 0.0]], marker=marker, size=80.0)
+    assert (float(h.obj.get_linewidths()[0]) > 0) == drawn
+    plt.close(scene.ax.figure)

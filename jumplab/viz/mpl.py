@@ -27,6 +27,9 @@ SAVE_METADATA = {
     "pdf": {"CreationDate": None, "ModDate": None},
 }
 STABLE_RC = {"svg.hashsalt": "jumplab", "svg.fonttype": "path", "pdf.compression": 6}
+#: Markers matplotlib draws with lines only (no face), and the line width they get, points.
+LINE_MARKERS = frozenset({"x", "+", "|", "_", "1", "2", "3", "4"})
+LINE_MARKER_WIDTH = 1.5
 
 
 def save_figure(fig: Any, path: str | Path, format: str | None = None, dpi: float | None = None):
@@ -126,12 +129,14 @@ class MplScene(Scene):
     def points(self, points, *, colour="k", size=20.0, alpha=1.0, marker="o") -> Handle:
         p = as_points(points, self.dim)
         c = rgba(colour, len(p), alpha)
+        # a marker drawn only by its lines (a cross) needs a line width to show at all
+        lw = LINE_MARKER_WIDTH if marker in LINE_MARKERS else 0
         if self.dim == 2:
             art = self.ax.scatter(p[:, 0], p[:, 1], s=size, c=c, marker=marker, zorder=4,
-                                  linewidths=0)
+                                  linewidths=lw)
         else:
             art = self.ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=size, c=c, marker=marker,
-                                  depthshade=False, linewidths=0)
+                                  depthshade=False, linewidths=lw)
         self.include(p)
         return Handle("points", art)
 

@@ -304,6 +304,31 @@ class ReplanPanel(Panel):
         self.cache[key] = jump
         return jump, time.perf_counter() - t0
 
+    def _draw_refused(self, x: float, err: JumpLabError) -> None:
+        """The figure of a refused target: the target, the farthest point the planner names
+        (beyond the reach) and no jump, so the old jump is not taken for this one's."""
+        from ..viz import make_scene
+        from ..viz.gizmos import draw_target
+
+        self.ax_pose.cla()
+        self.ax_force.cla()
+        scene = make_scene(2, "mpl", ax=self.ax_pose)
+        box = np.array([[-0.5, 0.0], [max(x, 0.5) + 0.3, 1.9]])
+        scene.ground(box[0], [box[1, 0], 0.0])
+        far = getattr(err, "farthest", None)
+        if far is not None:
+            scene.points(np.reshape(far, (1, -1)), colour="#9467bd", size=25.0)
+        draw_target(scene, (x, 0.0))
+        self.ax_pose.set_xlim(box[0, 0], box[1, 0])
+        self.ax_pose.set_ylim(-0.1, box[1, 1])
+        self.ax_pose.set_aspect("equal", adjustable="box")
+        self.ax_pose.set_title(f"physics method, target {x:.2f} m refused", fontsize=9)
+        self.ax_force.set_axis_off()
+        what = (f"beyond the reach:\nthe farthest point it plans\nis {float(far[0]):.3f} m "
+                "(the dot)" if far is not None else "the planner refused it")
+        self.ax_force.text(0.0, 0.5, f"no jump to {x:.2f} m:\n{what}", fontsize=9,
+                           transform=self.ax_force.transAxes, va="center")
+
     def compute(self, x: float) -> dict[str, Any]:
         from ..viz import draw_ghosts, make_scene
         from ..viz.gizmos import draw_target
@@ -321,6 +346,7 @@ class ReplanPanel(Panel):
                         "t_air": nan, "air_text": "-",
                         "balanced": False, "fell": False, "ending": "", "plan_time": nan,
                         "jump": None, "message": f"{x:.2f} m refused: {err}"})
+            self._draw_refused(float(x), err)
             return old
         sim = jump.options["simulation"]
         motion = jump.motion

@@ -65,7 +65,7 @@ def run(quick: bool = False) -> str:
             jump = jl.plan_jump(rig, tgt, method="physics")
         except jl.JumpLabError as exc:
             refused += 1
-            rows.append([f"({tgt[0]:.2f}, {tgt[1]:.2f})", "refused", str(exc)[:40], "", "", "",
+            rows.append([f"({tgt[0]:.3f}, {tgt[1]:.2f})", "refused", str(exc)[:160], "", "", "",
                          ""])
             continue
         times.append(time.perf_counter() - t0)
@@ -118,7 +118,9 @@ def run(quick: bool = False) -> str:
     ]
     out = "2D, humanoid_2d, targets up to 95 % of the physics method's reach\n\n"
     out += format_table(["measure", "value", "goal"], summary)
-    if quick and rows:
+    if not quick:           # the full run lists only the refused targets, and why
+        rows = [r for r in rows if r[1] == "refused"]
+    if rows:
         out += "\n\n" + format_table(["target", "error cm", "balanced", "check", "ledger",
                                       "peak BW push / landing", "time s"], rows)
     return out

@@ -694,8 +694,6 @@ def _swing_time(model, crouch, tw, commands) -> float:
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):
     """Stage 5: simulate the landing candidates from the touchdown state and choose."""
-    from ..physics.simulation import FALL_CLEARANCE
-
     rig = model.rig
     t_td = float(times[k_td])
     cands = LANDING_CANDIDATES
@@ -709,19 +707,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
         angles[i] = s.angles[0]
     ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
     run = runner.run(state_td, ctrl)
-    em = runner.em
-    step = runner.per_frame
-    qp = _state_qpos(runner, run.state[:, ::step])
-    a, rp, rr = em.pose(qp)
-    kin = rig.fk(a, rp, rr)
-    feet = rig.feet
-    low = np.minimum(kin.positions[..., ~feet, 1].min(-1), kin.tips[..., ~feet, 1].min(-1))
-    fell = (low < FALL_CLEARANCE).any(-1) | (run.com[:, ::step, 1] < 0.3 * rig.height).any(-1)
-    com_end = run.com[:, -1]
-    pts_end = rig.contact_points(a[:, -1], rp[:, -1], rr[:, -1])
-    touching = pts_end[..., 1] < 0.01 + pts_end[..., 1].min(-1, keepdims=True)
-    margin = balance.balance_margin(com_end, pts_end, mask=touching)
-    speed = np.linalg.norm(run.com_velocity[:, -1], axis=-1)
+    fell, margin, _, speed, _ = _landing_outcome(runner, model, run)
     ok = ~fell & (margin > 0)
     score = np.where(ok, -margin + 0.2 * speed, np.inf)
     if not np.isfinite(score).any():
@@ -734,8 +720,8 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
 
 def _landing_outcome(runner, model, run):
     """Per candidate of a landing batch ``run``: whether it fell (a non-foot point or the CoM
-    low at any frame), and at its last step the capture point's margin inside the feet (m),
-    the CoM's speed (m/s) and the trunk's pitch (rad)."""
+    low at any frame), and at its last step the CoM's and the capture point's margins inside
+    the feet (m), the CoM's speed (m/s) and the trunk's pitch (rad)."""
     from ..physics.simulation import FALL_CLEARANCE
 
     rig = model.rig
@@ -754,10 +740,11 @@ def _landing_outcome(runner, model, run):
     xi = com.copy()
     xi[:, 0] = balance.capture_point(com[:, 0], v[:, 0], np.maximum(com[:, 1], 0.3),
                                      float(-runner.model.opt.gravity[2]))
-    margin = balance.balance_margin(xi, pts, mask=touching)
+    margin = balance.balance_margin(com, pts, mask=touching)
+    capture = balance.balance_margin(xi, pts, mask=touching)
     spine = rig.dof_names.index("spine.flex") if "spine.flex" in rig.dof_names else None
     pitch = rr[:, -1] - (a[:, -1, spine] if spine is not None else 0.0)
-    return fell, margin, np.linalg.norm(v, axis=-1), pitch
+    return fell, margin, capture, np.linalg.norm(v, axis=-1), pitch
 
 
 def _landing_feedback(runner, model, state_td, k_td, times, ref):
@@ -802,7 +789,7 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
                         rig.limits[:, 0], rig.limits[:, 1])
         ctrl = runner.controls(batch, times[k:end], float(times[-1]))
         run = runner.run(state, ctrl)
-        fell, margin, speed, pitch = _landing_outcome(runner, model, run)
+        fell, _, margin, speed, pitch = _landing_outcome(runner, model, run)
         score = (-margin + FEEDBACK_SPEED_WEIGHT * speed + FEEDBACK_PITCH_WEIGHT * np.abs(pitch)
                  + 1e3 * fell)
         b = int(np.argmin(score))

@@ -123,6 +123,20 @@ def test_vertical_jump_is_planned_by_apex(rig):
     assert np.isfinite(jump.landing_error)
 
 
+def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):
+    # a target 2.8 cm ahead (just outside VERTICAL_RADIUS): the least-speed rule gave a hop of
+    # 0.15 s, which the aim could not tell from a skip of the feet, and the plan was refused
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller.model import rig_model
+
+    path = ep._planned_path(rig_model(rig), np.array([0.028, 0.0]), None, None,
+                            ep.DEFAULT_T_WINDUP, 9.81)[0]
+    assert path.t_air == pytest.approx(ea.SHORTEST_AIR)
+    jump = ep.plan_physics(rig, (0.028, 0.0), n_samples=32)
+    assert jump.t_air > 2.0 * ea.MIN_AIR, jump.t_air
+    assert jump.landing_error < 0.05, jump.landing_error
+
+
 @pytest.mark.parametrize("kwargs, match", [
     (dict(target=(float("nan"), 0.0)), "finite"),
     (dict(target=(1.0, 0.0, 0.0)), "components"),

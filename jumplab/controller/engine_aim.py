@@ -58,22 +58,30 @@ BACKWARD_BELOW = 0.35
 #: for 20-40 ms first (measured on a 0.7 m target, where the jump's "flight" was a 34 ms skip
 #: followed by the rest of the push).
 MIN_AIR = 0.1
+#: Shortest air time the physics method plans by itself, s (three :data:`MIN_AIR`): the
+#: least-speed rule gives a target 2-15 cm ahead a hop of 0.13-0.19 s, too short for the
+#: aim to tell a flight from a skip of the feet (such targets were refused or missed by
+#: decimetres).
+SHORTEST_AIR = 0.3
 
 
-def air_time_rule(delta, g: float, min_elevation: float = MIN_ELEVATION) -> float:
+def air_time_rule(delta, g: float, min_elevation: float = MIN_ELEVATION,
+                  shortest: float = SHORTEST_AIR) -> float:
     """Air time the physics method plans for a CoM displacement ``delta`` (dim,): the
     least-speed t* (design notes 3.7), or longer, the air time whose takeoff is
     ``min_elevation`` above the horizontal when t* would be flatter:
-    t = sqrt(2 (tan θ |Δx| - Δy) / g).
+    t = sqrt(2 (tan θ |Δx| - Δy) / g), and at least ``shortest``.
 
     >>> round(air_time_rule(np.array([0.0, 0.0]) + [1.0, 0.0], 9.81, np.radians(45)), 4)
     0.4515
+    >>> air_time_rule(np.array([0.05, 0.0]), 9.81)
+    0.3
     """
     d = np.asarray(delta, dtype=float)
     horiz = float(np.hypot(d[0], d[2])) if d.shape[0] == 3 else abs(float(d[0]))
     t_star = float(np.sqrt(2.0 * np.linalg.norm(d) / g))
     t_min = float(np.sqrt(max(2.0 * (np.tan(min_elevation) * horiz - d[1]) / g, 0.0)))
-    return max(t_star, t_min)
+    return max(t_star, t_min, float(shortest))
 
 
 def touchdown_point(c0, v0, ground_y: float, offset, g: float):

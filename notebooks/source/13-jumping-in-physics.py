@@ -185,8 +185,10 @@ plt.show()
 # $v_0 = \Delta / t_{air} - g\, t_{air} / 2$ (notebook 04). The engine's character pushes
 # from flat feet and leaves the ground steeply (60° or more, measured when its reach is
 # calibrated), so when the least-speed air time $t^*$ would ask for a flatter takeoff than
-# `MIN_ELEVATION` (66°), the planner takes the longer air time of a 66° takeoff. Its reach
-# is its own: the top speed it reached in the engine (`jump.max_speed`), and
+# `MIN_ELEVATION` (66°), the planner takes the longer air time of a 66° takeoff, and never
+# less than `SHORTEST_AIR` (0.3 s): a hop a few centimetres ahead would otherwise fly about
+# 0.15 s, too short for the aim to tell the flight from a skip of the feet in the push. Its
+# reach is its own: the top speed it reached in the engine (`jump.max_speed`), and
 # `farthest_physics` walks toward a target until the planned takeoff would need more.
 
 # %%
@@ -200,6 +202,11 @@ print(f"engine's top speed {jump.max_speed:.2f} m/s: on flat ground it plans up 
 assert elevation >= np.degrees(ea.MIN_ELEVATION) - 0.01, (
     "the planned takeoff must be at least MIN_ELEVATION steep")
 assert est.t_air >= est.t_star - 1e-9, "the air time can only be t* or longer"
+hop = ea.air_time_rule(np.array([0.05, 0.0]), 9.81, ea.MIN_ELEVATION, shortest=0.0)
+print(f"a 5 cm hop: {hop:.3f} s by the rules above, {ea.air_time_rule([0.05, 0.0], 9.81):.3f} s "
+      "planned")
+assert hop < ea.SHORTEST_AIR <= ea.air_time_rule([0.05, 0.0], 9.81), (
+    "a short hop's rule air time should be lifted to SHORTEST_AIR")
 assert far[0] < 1.25, "the engine's character should reach less than half of a person's jump"
 
 # %% [markdown]

@@ -7,9 +7,11 @@ PD law ``u = Kp e + Kd de/dt`` sampled every ``dt`` seconds has
     kp = Kp,    kd (discrete) = Kd (continuous) / dt
 
 Halving the time step therefore doubles the discrete ``kd`` needed for the same damping
-(:func:`kd_discrete`, :func:`kd_continuous`).
+(:func:`kd_discrete`, :func:`kd_continuous`). The law itself, :func:`pd_output`, is the
+derived equation :func:`jumplab.equations.pd_output` (argument order ``kp, kd, e, e_prev``),
+not a second copy of it.
 
->>> pd_output(1.0, 0.5, kp=2.0, kd=4.0)    # 2*1 + 4*(1 - 0.5)
+>>> float(pd_output(2.0, 4.0, 1.0, 0.5))    # kp, kd, e, e_prev: 2*1 + 4*(1 - 0.5)
 4.0
 >>> kd_discrete(0.2, dt=1 / 60)
 12.0
@@ -21,33 +23,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .equations.control import pd_output
 from .errors import JumpLabError
 
 __all__ = ["pd_output", "kd_discrete", "kd_continuous", "PDController", "StepResponse",
            "step_response"]
-
-
-def pd_output(error, previous_error, kp, kd):
-    """Discrete PD output ``u = kp e(t) + kd (e(t) - e(t-1))`` (broadcasts over arrays).
-
-    Parameters
-    ----------
-    error, previous_error : array_like
-        ``e(t)`` and ``e(t-1)``, any matching shapes.
-    kp, kd : float or array_like
-        Proportional gain and the per-step derivative gain.
-
-    Returns
-    -------
-    float or ndarray
-    """
-    e = np.asarray(error, dtype=float)
-    e0 = np.asarray(previous_error, dtype=float)
-    for label, v in (("error", e), ("previous_error", e0), ("kp", kp), ("kd", kd)):
-        if not np.all(np.isfinite(v)):
-            raise JumpLabError(f"{label} must be finite, got {v}")
-    out = kp * e + kd * (e - e0)
-    return float(out) if np.ndim(out) == 0 else out
 
 
 def _dt(dt: float) -> float:
@@ -102,9 +82,9 @@ class PDController:
         """Output for the error ``e(t)``; remembers it as the next ``e(t-1)``."""
         e = np.asarray(error, dtype=float)
         prev = e if self.previous is None else self.previous
-        u = pd_output(e, prev, self.kp, self.kd)
+        u = pd_output(self.kp, self.kd, e, prev)
         self.previous = e
-        return u
+        return float(u) if np.ndim(u) == 0 else u
 
 
 class StepResponse(NamedTuple):

@@ -13,7 +13,7 @@ from jumplab import control as ctl
 
 @given(e=st.floats(-10, 10), e0=st.floats(-10, 10), kp=st.floats(0, 100), kd=st.floats(0, 100))
 def test_pd_law(e, e0, kp, kd):
-    assert ctl.pd_output(e, e0, kp, kd) == pytest.approx(kp * e + kd * (e - e0))
+    assert float(ctl.pd_output(kp, kd, e, e0)) == pytest.approx(kp * e + kd * (e - e0))
 
 
 def test_controller_is_stateful_and_batched():
@@ -61,8 +61,10 @@ def test_agrees_with_equations_module():
     rng = np.random.default_rng(2)
     e, e0 = rng.normal(size=(2, 200))
     kp, kd = rng.uniform(0, 50, (2, 200))
-    np.testing.assert_allclose(ctl.pd_output(e, e0, kp, kd), eq.pd_output(kp, kd, e, e0),
-                               rtol=1e-12, atol=1e-12)
+    # one PD law, one argument order: the control module's is the derived equation itself
+    assert ctl.pd_output is eq.pd_output
+    np.testing.assert_allclose(ctl.PDController(kp, kd, initial_error=e0)(e),
+                               eq.pd_output(kp, kd, e, e0), rtol=1e-12, atol=1e-12)
     dt = rng.uniform(1e-3, 0.1, 200)
     kd_c = rng.uniform(0, 10, 200)
     np.testing.assert_allclose([ctl.kd_discrete(a, b) for a, b in zip(kd_c, dt, strict=True)],
@@ -70,10 +72,10 @@ def test_agrees_with_equations_module():
 
 
 def test_nan_refused():
-    with pytest.raises(jl.JumpLabError, match="error must be finite"):
-        ctl.pd_output(np.nan, 0.0, 1.0, 1.0)
+    with pytest.raises(jl.JumpLabError, match="e must be finite"):
+        ctl.pd_output(1.0, 1.0, np.nan, 0.0)
     with pytest.raises(jl.JumpLabError, match="kd must be finite"):
-        ctl.pd_output(1.0, 0.0, 1.0, np.inf)
+        ctl.pd_output(1.0, np.inf, 1.0, 0.0)
     pd = ctl.PDController(kp=1.0, kd=1.0)
     with pytest.raises(jl.JumpLabError, match="finite"):
         pd(np.array([1.0, np.nan]))

@@ -151,6 +151,36 @@ def test_engine_model_is_cached_per_rig():
     assert mjcf.engine_model(RIG2, friction=0.5).model.geom_friction[0, 0] == 0.5
 
 
+@RIGS
+def test_the_aims_light_sensor_set_steps_the_same_states(rig):
+    # sensors do not act on the dynamics: a jump's push, stepped in the full model and in the
+    # aim's ("aim": CoM, its velocity and the feet's contacts only), gives the same states
+    from mujoco import rollout
+
+    full, aim = mjcf.engine_model(rig), mjcf.engine_model(rig, sensors="aim")
+    assert aim.model.nsensordata < full.model.nsensordata / 3
+    assert set(aim.sensor) == {"com", "com_velocity", *full.contact_sensors}
+    n = 600
+    t = np.arange(n) * full.options.timestep
+    lo, hi = rig.limits.T
+    ref = rig.rest_pose()[0] + 0.5 * np.sin(4.0 * t)[:, None] * (hi - lo) / 4
+    ctrl = np.zeros((1, n, full.model.nu))
+    ctrl[0][:, full.actuator] = full.control(np.clip(ref, lo, hi), np.zeros_like(ref))
+    states, sens = [], []
+    for em in (full, aim):
+        d = mujoco.MjData(em.model)
+        d.qpos[:] = em.qpos(*rig.rest_pose())
+        s0 = np.empty(mujoco.mj_stateSize(em.model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+        mujoco.mj_getState(em.model, d, s0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        st, se = rollout.rollout(em.model, d, s0[None], ctrl)
+        states.append(st[0])
+        sens.append(se[0][:, np.r_[em.sensor["com"], em.sensor["com_velocity"]]])
+    np.testing.assert_allclose(states[1], states[0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sens[1], sens[0], rtol=0, atol=1e-12)
+    with pytest.raises(JumpLabError, match="sensors must be one of"):
+        mjcf.build_model(rig, sensors="some")
+
+
 # ----------------------------------------------------------------- bad input
 def test_zero_inertia_is_a_rig_error_naming_the_field():
     joints = tuple(dataclasses.replace(j, inertia=0.0) if j.name == "knee_l" else j

@@ -123,6 +123,31 @@ def test_vertical_jump_is_planned_by_apex(rig):
     assert np.isfinite(jump.landing_error)
 
 
+def test_candidates_that_share_a_windup_share_its_run(rig):
+    # the takeoff aim's batches: one crouch, pushes that differ. Simulated once over the
+    # shared windup, the continued runs equal whole ones to round-off
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    model = rig_model(rig)
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    pel = model.standing_pelvis - [0.0, 0.15]
+    crouch = ea.Crouch(pel, 0.3, float(ea.ALPHA))
+    times = np.arange(900) * runner.dt
+    u = np.array([[0.1, 3.0, 0.3], [0.1, 3.6, 0.3], [0.1, 3.0, 0.0], [0.2, 3.0, 0.3]])
+    ctrl = runner.controls(ea.commands_schedule(model, times, crouch, 0.4, u).angles, times,
+                           np.inf)
+    s0 = runner.initial_state(rig.rest_pose())
+    lead, split = et.shared_prefix(np.repeat(s0[None], 4, 0), ctrl, et.SHARED_STEPS)
+    assert lead.tolist() == [0, 0, 0, 3]                  # a different lean crouches apart
+    assert 0.35 < split * runner.dt <= 0.4                # the windup is what they share
+    whole, shared = runner.run(s0, ctrl), runner.run(s0, ctrl, share=True)
+    np.testing.assert_array_equal(shared.state[[0, 3]], whole.state[[0, 3]])
+    np.testing.assert_allclose(shared.state, whole.state, rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(shared.touching, whole.touching)
+
+
 def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):
     # a target 2.8 cm ahead (just outside VERTICAL_RADIUS): the least-speed rule gave a hop of
     # 0.15 s, which the aim could not tell from a skip of the feet, and the plan was refused

@@ -189,7 +189,7 @@ def takeoffs(runner, model, state0, times, win, tw, u):
     k_w = int(round(tw / runner.dt))
     n_end = k_w + int(np.ceil((1.5 * float(sched.t_push.max()) + 0.1) / runner.dt))
     ctrl = runner.controls(sched.angles, times, np.inf)[:, :n_end]
-    run = runner.run(state0, ctrl)
+    run = runner.run(state0, ctrl, share=True)      # candidates of one crouch share its windup
     b = ctrl.shape[0]
     t_off = np.full(b, np.nan)
     c0 = np.full((b, model.dim), np.nan)

@@ -451,6 +451,9 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
         k = k_off + 5 + int(after[0])
         state = run.state[i, k - 1 - k0]
         k_sw = int(round(t_sw[i] / runner.dt))
+        if k_sw > k:         # a slow push that is still on when the feet come down again
+            out.append(None)
+            continue
         state_sw = (state0 if start is None else start[1]) if k_sw <= k0 else \
             run.state[i, k_sw - 1 - k0]
         pose = runner.em.pose(_state_qpos(runner, state))
@@ -487,37 +490,42 @@ def _fit_solve(pts, want, ref, limit, scale):
     return ref + np.clip(sol - ref, -limit, limit)
 
 
-#: Command steps of the takeoff aim's first design (lean added, speed, lean at extension).
-PROBE = np.array([0.08, 0.4, 0.12])
-#: Largest step of the takeoff aim's commands per batch.
-STEP_LIMIT = np.array([0.15, 1.5, 0.3])
+#: The three of the four commands (lean added, speed, lean at extension, push elevation) the
+#: takeoff aim moves; the other keeps the command table's guess.
+AIMED = (0, 1, 2)
+#: Per command: its step in the takeoff aim's first design, the largest step per batch, and
+#: the step of the finite differences around each solution.
+PROBE = np.array([0.08, 0.4, 0.12, 0.08])
+STEP_LIMIT = np.array([0.15, 1.5, 0.3, 0.2])
+FIT_STEP = np.array([0.03, 0.1, 0.04, 0.03])
 
 
 def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, seen=None,
                  memo=None):
-    """The three commands aimed on the takeoff state (short engine runs, batched): the takeoff
-    velocity at ``path_v(c0)`` and the angular momentum at ``spin``, by a local linear fit
-    over the nearest runs, solved batch after batch. Returns (commands (4,), takeoff
-    velocity, spin, runs, rounds, seen)."""
+    """The three :data:`AIMED` commands aimed on the takeoff state (short engine runs,
+    batched): the takeoff velocity at ``path_v(c0)`` and the angular momentum at ``spin``, by
+    a local linear fit over the nearest runs, solved batch after batch. Returns (commands
+    (4,), takeoff velocity, spin, runs, rounds, seen)."""
     u0 = np.asarray(u0, float)
+    a = list(AIMED)
     seen = [] if seen is None else seen
     memo = {} if memo is None else memo          # command → takeoff, over every aim
     scale = np.array([1.0, 1.0, SPIN_SCALE])
     best, best_score = None, np.inf
     runs = 0
     if not seen:
-        batch = [u0[:3]] + [u0[:3] + sgn * PROBE * e for e in np.eye(3) for sgn in (-1, 1)]
+        batch = [u0[a]] + [u0[a] + sgn * PROBE[a] * e for e in np.eye(3) for sgn in (-1, 1)]
     else:
         batch = None
     rnd = 0
     for rnd in range(1, AIM_ROUNDS + 1):
         if batch is None:
             want = np.concatenate([path_v(best[3] if best else None), [spin]])
-            ref = best[0][:3] if best is not None else u0[:3]
-            sol = _fit_solve(np.array(seen), want, ref, STEP_LIMIT, scale)
-            batch = [sol, sol + [0.03, 0.0, 0.0], sol + [0.0, 0.1, 0.0], sol + [0.0, 0.0, 0.04]]
+            ref = best[0][a] if best is not None else u0[a]
+            sol = _fit_solve(np.array(seen), want, ref, STEP_LIMIT[a], scale)
+            batch = [sol] + [sol + FIT_STEP[a] * e for e in np.eye(3)]
         cmds = np.repeat(u0[None], len(batch), axis=0)
-        cmds[:, :3] = np.array(batch)
+        cmds[:, a] = np.array(batch)
         cmds = np.clip(cmds, ea.LOWER, ea.UPPER)
         # the engine is deterministic: a command it has already run is looked up, not rerun
         keys = [tuple(float(x) for x in c) for c in cmds]
@@ -531,7 +539,7 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         for c, t, c_, v_, l_ in zip(cmds, t_off, c0, v0, lz, strict=True):
             if not np.isfinite(t):
                 continue
-            seen.append(tuple(c[:3]) + (float(v_[0]), float(v_[1]), float(l_)))
+            seen.append(tuple(c[a]) + (float(v_[0]), float(v_[1]), float(l_)))
             want = np.concatenate([path_v(c_), [spin]])
             score = float(np.linalg.norm((np.array([v_[0], v_[1], l_]) - want) / scale))
             if score < best_score:
@@ -539,8 +547,10 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         batch = None
         if best is not None and best_score < AIM_TOLERANCE:
             break
-        if len(seen) < 4:
-            batch = [u0[:3] * [1.0, 1.0 + 0.3 * rnd, 1.0]]
+        if len(seen) < 4:                   # too few takeoffs to fit: push faster
+            faster = u0.copy()
+            faster[1] *= 1.0 + 0.3 * rnd
+            batch = [faster[a]]
     if best is None:
         return None, None, None, runs, rnd, seen
     return best[0], best[1], best[2], runs, rnd, seen
@@ -615,7 +625,7 @@ def _aim_flight(runner, model, times, tw, crouch, best, tgt, air, trace=None):
     smooth in the pose), the landing distance fitted in the hip flexion and solved, twice.
     Returns (best shot, its touchdown pose, runs)."""
     rig = model.rig
-    hips = et._dofs(rig, "hip")
+    hips = et.flexion_dofs(rig, "hip")
     h0 = float(air[hips[0]])
     k_off = int(round(best.takeoff_time / runner.dt))
     start = (best.k_sw, best.state_sw, k_off if k_off < best.k_sw else None,
@@ -759,8 +769,8 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
 
     Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets (4,))."""
     rig = model.rig
-    dofs = [et._dofs(rig, "ankle"), et._dofs(rig, "knee"), et._dofs(rig, "hip"),
-            [rig.dof_names.index("spine.flex")] if "spine.flex" in rig.dof_names else []]
+    dofs = [et.flexion_dofs(rig, k) for k in ("ankle", "knee", "hip")]
+    dofs.append([rig.dof_names.index("spine.flex")] if "spine.flex" in rig.dof_names else [])
     dt = runner.dt
     n = times.shape[0]
     n_h = max(int(round(FEEDBACK_HORIZON / dt)), 2)

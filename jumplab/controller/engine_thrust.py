@@ -44,6 +44,7 @@ from ..physics import mjcf
 __all__ = [
     "ARM_BACK", "ARM_FORWARD", "EXTRA_LEAN", "AIR_BLEND", "STAND_TIME", "ABSORB_TIME",
     "Schedule", "EngineRunner", "engine_runner", "flight_pose", "absorb_pose", "smoothstep",
+    "flexion_dofs",
 ]
 
 #: Shoulder flexion of the arms' back swing in the windup, rad (flexion 0 = arm down).
@@ -63,6 +64,9 @@ STAND_TIME = 0.6
 IK_STEP = 0.005
 #: Threads of the batched rollouts (the machine's cores, at most 8).
 THREADS = max(1, min(8, os.cpu_count() or 1))
+#: Fewest first steps (about 0.1 s) two candidates' controls must share to be simulated once
+#: (:meth:`EngineRunner.run` with ``share=True``).
+SHARED_STEPS = 100
 
 
 def smoothstep(u) -> np.ndarray:
@@ -71,7 +75,15 @@ def smoothstep(u) -> np.ndarray:
     return u * u * (3.0 - 2.0 * u)
 
 
-def _dofs(rig, kind: str) -> np.ndarray:
+def flexion_dofs(rig, kind: str) -> np.ndarray:
+    """Indices (k,) of the flexion dofs of the joints named ``kind`` on either side
+    (``"hip"`` → ``hip_l.flex``, ``hip_r.flex``; ``"knee"``, ``"ankle"``, ``"shoulder"``).
+
+    >>> from jumplab.rigs import humanoid_2d
+    >>> rig = humanoid_2d()
+    >>> [rig.dof_names[i] for i in flexion_dofs(rig, "knee")]
+    ['knee_l.flex', 'knee_r.flex']
+    """
     return np.array([i for i, n in enumerate(rig.dof_names)
                      if n.split(".")[0].rsplit("_", 1)[0] == kind
                      and n.endswith(".flex")], dtype=int)
@@ -84,10 +96,10 @@ def flight_pose(rig, hip: float = 0.45, knee: float = 0.6, ankle: float = 0.15,
     forward. The feet then touch down ahead of the CoM, which lets the landing stop the
     body's forward speed."""
     q = np.zeros(rig.n_dof)
-    q[_dofs(rig, "hip")] = hip
-    q[_dofs(rig, "knee")] = knee
-    q[_dofs(rig, "ankle")] = ankle
-    q[_dofs(rig, "shoulder")] = arms
+    q[flexion_dofs(rig, "hip")] = hip
+    q[flexion_dofs(rig, "knee")] = knee
+    q[flexion_dofs(rig, "ankle")] = ankle
+    q[flexion_dofs(rig, "shoulder")] = arms
     return np.clip(q, rig.limits[:, 0], rig.limits[:, 1])
 
 
@@ -217,7 +229,7 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
     for j in range(rig.n_dof):
         for i in range(b):
             q[i, :, j] = np.interp(np.arange(n), coarse, qc[i, :, j])
-    sh = _dofs(rig, "shoulder")
+    sh = flexion_dofs(rig, "shoulder")
     up = smoothstep((t[None, :] - t_windup) / np.maximum(t_push[:, None], 1e-6))
     arm = ARM_BACK * w[None, :] + (ARM_FORWARD - ARM_BACK) * up
     q[:, :, sh] = arm[..., None]
@@ -271,7 +283,10 @@ class EngineRunner:
         self.rig = rig
         self.per_frame = max(int(math.ceil(1.0 / (fps * mjcf.DEFAULT_TIMESTEP) - 1e-9)), 1)
         self.fps = float(fps)
-        self.em = mjcf.engine_model(rig, g=float(g), timestep=1.0 / (fps * self.per_frame))
+        # the aim reads the CoM and the feet's contacts only: a model without the energy
+        # ledger's sensors steps the same states, faster
+        self.em = mjcf.engine_model(rig, g=float(g), timestep=1.0 / (fps * self.per_frame),
+                                    sensors="aim")
         self.model = self.em.model
         self.dt = float(self.em.options.timestep)
         self.datas = [mujoco.MjData(self.model) for _ in range(THREADS)]
@@ -306,13 +321,44 @@ class EngineRunner:
         out[..., self.em.actuator] = self.em.control(angles, rate)
         return out
 
-    def run(self, state0: np.ndarray, control: np.ndarray) -> Run:
-        """Roll a batch out: ``state0`` (B, nstate) or (nstate,), ``control`` (B, n, nu)."""
-        from mujoco import rollout
+    def run(self, state0: np.ndarray, control: np.ndarray, *, share: bool = False) -> Run:
+        """Roll a batch out: ``state0`` (B, nstate) or (nstate,), ``control`` (B, n, nu).
 
+        ``share``: candidates that start from one state with the same controls for their
+        first :data:`SHARED_STEPS` steps or more (a windup that differs only in its push) are
+        simulated once over the part they share (:func:`shared_prefix`); the others continue
+        from that run's state. The solver's warm start is not carried over the split, so the
+        continued runs differ from whole ones by round-off (about 1e-9 in the state): use it
+        where a run is a prediction, not the jump's record."""
         b = control.shape[0]
         s0 = np.broadcast_to(state0, (b, self.nstate)).copy()
-        state, sens = rollout.rollout(self.model, self.datas, s0, control)
+        lead, split = shared_prefix(s0, control, SHARED_STEPS) if share else (None, 0)
+        if lead is None:
+            state, sens = self._rollout(s0, control)
+        else:
+            heads = np.unique(lead)
+            st_h, se_h = self._rollout(s0[heads], control[heads])
+            where = np.searchsorted(heads, lead)
+            tails = np.setdiff1d(np.arange(b), heads)
+            st_t, se_t = self._rollout(st_h[where[tails], split - 1], control[tails, split:])
+            state = np.empty((b,) + st_h.shape[1:])
+            sens = np.empty((b,) + se_h.shape[1:])
+            state[heads], sens[heads] = st_h, se_h
+            state[tails, :split] = st_h[where[tails], :split]
+            sens[tails, :split] = se_h[where[tails], :split]
+            state[tails, split:], sens[tails, split:] = st_t, se_t
+        return self._record(state, sens)
+
+    def _rollout(self, s0: np.ndarray, control: np.ndarray):
+        from mujoco import rollout
+
+        # one thread pool for every batch of the process (a new pool per call costs about a
+        # millisecond; the aim makes some 40 calls per jump)
+        state, sens = rollout.rollout(self.model, self.datas, np.ascontiguousarray(s0),
+                                      np.ascontiguousarray(control), persistent_pool=True)
+        return state, sens
+
+    def _record(self, state: np.ndarray, sens: np.ndarray) -> Run:
         if not (np.isfinite(state).all() and np.isfinite(sens).all()):
             raise JumpLabError("the engine diverged while aiming the jump (a non-finite "
                                "state); try another target or a smaller fps")
@@ -323,6 +369,36 @@ class EngineRunner:
         fy = em.from_world(np.stack([sens[..., self._fy], sens[..., self._fy + 1],
                                      sens[..., self._fy + 2]], -1))[..., 1].sum(-1)
         return Run(state, touching, com, vel, fy)
+
+
+def shared_prefix(state0: np.ndarray, control: np.ndarray, min_steps: int):
+    """Which candidates of a batch can share the first part of one run.
+
+    ``state0`` (B, nstate), ``control`` (B, n, nu). Returns (lead (B,), split): candidate i
+    continues from candidate ``lead[i]``'s run after step ``split`` (``lead[i] == i`` for the
+    runs that are simulated whole), or (None, 0) when no two candidates start from the same
+    state with the same controls for ``min_steps`` steps or more.
+
+    >>> c = np.zeros((3, 10, 1)); c[1, 6:] = 1.0; c[2, 2:] = 1.0
+    >>> shared_prefix(np.zeros((3, 4)), c, 5)
+    (array([0, 0, 2]), 6)
+    """
+    b, n = control.shape[:2]
+    lead = np.arange(b)
+    split = n
+    for i in range(1, b):
+        for j in np.unique(lead[:i]):
+            if not np.array_equal(state0[i], state0[j]):
+                continue
+            diff = np.flatnonzero(np.any(control[i] != control[j], axis=-1))
+            p = int(diff[0]) if diff.size else n
+            if p >= min_steps and p < n:
+                lead[i] = j
+                split = min(split, p)
+                break
+    if (lead == np.arange(b)).all():
+        return None, 0
+    return lead, int(split)
 
 
 @functools.lru_cache(maxsize=16)

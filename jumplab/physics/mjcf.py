@@ -84,7 +84,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal, get_args
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
@@ -94,7 +94,11 @@ from ..errors import JumpLabError, RigError
 if TYPE_CHECKING:  # pragma: no cover
     from ..skeleton import Rig
 
+#: Which sensors an engine model carries (:attr:`EngineOptions.sensors`).
+SensorSet = Literal["full", "aim"]
+
 __all__ = [
+    "SensorSet",
     "Y_UP_TO_Z_UP",
     "DEFAULT_FRICTION",
     "DEFAULT_TIMESTEP",
@@ -179,6 +183,13 @@ class EngineOptions:
         Viscous damping on every rig hinge, N m s/rad (default 0).
     g : float
         Gravity, m/s².
+    sensors : {"full", "aim"}
+        ``"full"`` (default): every sensor :func:`jumplab.simulate` reads (energies, tendon
+        lengths, actuator forces and speeds, limit forces, every contact's force, point and
+        velocity: the energy ledger's inputs). ``"aim"``: only the CoM, its velocity and the
+        feet's contact sensors, which is all the physics method's batched aim reads. Sensors
+        do not act on the dynamics: both models step to the same states; the lighter one
+        steps faster.
     """
 
     friction: float = DEFAULT_FRICTION
@@ -190,8 +201,12 @@ class EngineOptions:
     torque_scale: float = 1.0
     damping: float = 0.0
     g: float = 9.81
+    sensors: SensorSet = "full"
 
     def __post_init__(self) -> None:
+        if self.sensors not in get_args(SensorSet):
+            raise JumpLabError(f"sensors must be one of {get_args(SensorSet)}, got "
+                               f"{self.sensors!r}")
         for name in ("friction", "timestep", "contact_radius", "contact_timeconst",
                      "pd_frequency", "torque_scale", "g"):
             v = getattr(self, name)
@@ -519,19 +534,21 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
     w('  </actuator>')
     w('  <sensor>')
     sensors = []
-    w('    <e_kinetic name="energy:kinetic"/>')
-    w('    <e_potential name="energy:potential"/>')
+    full = opt.sensors == "full"
+    if full:
+        w('    <e_kinetic name="energy:kinetic"/>')
+        w('    <e_potential name="energy:potential"/>')
     root_name = quoteattr(rig.root.name)
     w(f'    <subtreecom name="com" body={root_name}/>')
     w(f'    <subtreelinvel name="com_velocity" body={root_name}/>')
-    for m, _, _ in tendons:
+    for m, _, _ in tendons if full else ():
         tn = quoteattr("muscle:" + m.name)
         w(f'    <tendonpos name={quoteattr("length:" + m.name)} tendon={tn}/>')
-    for aname, _, _ in actuators:
+    for aname, _, _ in actuators if full else ():
         w(f'    <actuatorfrc name={quoteattr("frc:" + aname)} actuator={quoteattr(aname)}/>')
-    for aname, _, _ in actuators:
+    for aname, _, _ in actuators if full else ():
         w(f'    <actuatorvel name={quoteattr("vel:" + aname)} actuator={quoteattr(aname)}/>')
-    for hname in hinge_names:
+    for hname in hinge_names if full else ():
         w(f'    <jointlimitfrc name={quoteattr("limit:" + hname)} joint={quoteattr(hname)}/>')
     for gname, sname in zip(contact_geoms, contact_sites, strict=True):
         body = next(b for b, lst in contact_geoms_by_body.items()
@@ -540,13 +557,15 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
         sensors.append(sn)
         w(f'    <contact name={quoteattr(sn)} geom1="floor" geom2={quoteattr(gname)} num="1" '
           'reduce="netforce" data="found force pos"/>')
+        if not full:
+            continue
         w(f'    <framepos name={quoteattr("pos:" + sname)} objtype="site" '
           f'objname={quoteattr(sname)}/>')
         w(f'    <framelinvel name={quoteattr("linvel:" + sname)} objtype="site" '
           f'objname={quoteattr(sname)}/>')
         w(f'    <frameangvel name={quoteattr("angvel:" + sname)} objtype="body" '
           f'objname={quoteattr(body)}/>')
-    for body in limb_bodies:
+    for body in limb_bodies if full else ():
         bq = quoteattr(body)
         w(f'    <contact name={quoteattr("bodygrf:" + body)} geom1="floor" body2={bq} num="1" '
           'reduce="netforce" data="found force pos"/>')

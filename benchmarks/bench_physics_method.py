@@ -15,6 +15,10 @@ settled on the floor, to takeoff), for the landing, and for the whole run (the S
 (impact spikes one or two steps wide, set by the contact's stiffness, included) and from the
 frames (``Simulation.grf``, the force averaged over about a frame, as a force plate at the
 frame rate reads it).
+The end of the run (``SETTLE_TIME`` after the touchdown) is judged three ways: balanced (up,
+the CoM over the feet touching), fallen (a body part down at any frame) or neither (up, the
+CoM outside the feet: still moving, a fall or a recovery the run does not see), and balanced
+with the CoM slower than :data:`AT_REST`.
 Human reference for the peak ground force: about 2-3 body weights in a standing jump's push
 (Linthorne 2001, Am. J. Phys. 69, 1198), and several body weights more in a stiff landing.
 """
@@ -33,6 +37,8 @@ from jumplab.physics.mjcf import DEFAULT_FRICTION
 #: The engine's first contact (the feet settling on the floor from rest) is left out of the
 #: push's peak force, s.
 SETTLE = 0.05
+#: CoM speed (m/s) below which the body counts as at rest at the end of the run.
+AT_REST = 0.1
 
 
 def _targets(rig, n: int, seed: int = 0) -> list[np.ndarray]:
@@ -57,7 +63,7 @@ def run(quick: bool = False) -> str:
     ep.plan_physics(rig, (0.3, 0.0))                    # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
-    push_f, land_f = [], []
+    push_f, land_f, still = [], [], []
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -74,6 +80,7 @@ def run(quick: bool = False) -> str:
         err.append(jump.landing_error)
         bal.append(jump.balanced)
         fell.append(sim.fell)
+        still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
         resid.append(sim.energy.relative_residual)
         peak.append(sim.peak_grf_bw)
@@ -102,6 +109,12 @@ def run(quick: bool = False) -> str:
         ["ends standing balanced (%)", 100.0 * float(np.mean(bal)) if bal else float("nan"),
          ">= 95"],
         ["fell (%)", 100.0 * float(np.mean(fell)) if fell else float("nan"), ""],
+        ["neither: up, but the CoM outside the feet at the end (%)",
+         100.0 * float(np.mean(~np.array(bal) & ~np.array(fell))) if bal else float("nan"),
+         ""],
+        [f"balanced and at rest (CoM slower than {AT_REST:g} m/s) at the end (%)",
+         100.0 * float(np.mean(np.array(bal) & np.array(still))) if bal else float("nan"),
+         ""],
         ["check_physics ok (%)", 100.0 * float(np.mean(ok)) if ok else float("nan"), "100"],
         ["energy residual max (of largest term)", float(np.max(resid)) if resid else
          float("nan"), "small"],

@@ -78,8 +78,11 @@ GROUND_TOLERANCE = 1e-3
 LANDING_TOLERANCE = 0.01
 #: Aim corrections on the simulated landing at most.
 CORRECTIONS = 3
-#: Time simulated after the touchdown, s (absorb, stand up and settle).
-SETTLE_TIME = 1.0
+#: Time simulated after the touchdown, s (absorb, stand up and settle). At 1.0 s, 31 % of the
+#: benchmark's 200 jumps were neither balanced nor fallen (up, with the CoM outside the feet:
+#: still moving); at 1.5 s, 13.5 % (56.5 % balanced, 30 % fallen, 50.5 % balanced with the CoM
+#: slower than 0.1 m/s), for about 8 % more planning time.
+SETTLE_TIME = 1.5
 #: Landing candidates: absorbing crouch depth (m), extra trunk lean (rad), duration (s).
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))

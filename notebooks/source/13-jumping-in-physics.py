@@ -294,8 +294,8 @@ assert v_sim[1] > 0 and jump.t_thrust > 0, "the body must leave the ground upwar
 # sets (`Simulation.peak_grf_bw` against `peak_grf_frames_bw`).
 #
 # Takeoff is an event of the engine: the first step of a flight without foot contact that
-# lasts at least `MIN_AIR` = 20 ms (shorter gaps are a foot skipping during the push). The
-# aim reads MuJoCo's contact flag; the force record says the same from the ground's side.
+# lasts at least `MIN_AIR` = 0.1 s (shorter gaps are a foot skipping during the push: one that
+# rocks onto its heels can leave the floor for 20-40 ms and come back). The aim reads MuJoCo's contact flag; the force record says the same from the ground's side.
 # `engine_aim.first_flight` takes any per-step contact array; give it "the vertical
 # ground force is positive":
 
@@ -309,12 +309,13 @@ k_start = ea.first_flight(fy > 0, dt, 0)
 print(f"the force is zero from step {k_force} on ({1000 * k_force * dt:.1f} ms); the contact "
       f"flag the aim read turns off at step {k_flag} ({1000 * k_flag * dt:.1f} ms)")
 print(f"the last push step carries {fy[k_force - 1] / W:.1f} body weights")
-print(f"searched from step 0 instead of the end of the windup, the first 20 ms without force "
-      f"starts at step {k_start} ({1000 * k_start * dt:.1f} ms)")
+print(f"searched from step 0 instead of the end of the windup, the first "
+      f"{1000 * ea.MIN_AIR:.0f} ms without force starts at step {k_start} "
+      f"({1000 * k_start * dt:.1f} ms)")
 assert k_force is not None and 0 <= k_flag - k_force <= int(round(0.02 / dt)), (
     "the force must vanish at most 20 ms before the contact flag")
-assert fy[k_force:k_force + int(round(0.02 / dt))].max() == 0.0, (
-    "the flight must begin with 20 ms without ground force")
+assert fy[k_force:k_force + int(round(ea.MIN_AIR / dt))].max() == 0.0, (
+    "the flight must begin with MIN_AIR without ground force")
 gap = k_flag - k_force
 last_push = fy[k_force - 1] / W
 display(Markdown(
@@ -879,9 +880,9 @@ display(Markdown(
 # %% [markdown]
 # ## 7. Replan the physics jump
 #
-# The slider replans `plan_jump(rig, (x, 0), method="physics")` when you release it; a
-# plan takes several seconds (the three targets above are cached). Beyond the reach the
-# planner refuses with the farthest point it can plan.
+# The slider replans `plan_jump(rig, (x, 0), method="physics")` when you release it (the three
+# targets above are cached); the panel says how long the plan took, about a second or more
+# (measured below). Beyond the reach the planner refuses with the farthest point it can plan.
 
 # %%
 from jumplab.widgets.landing import ReplanPanel
@@ -897,6 +898,10 @@ replan.set(x=1.2)
 print(replan.result["message"])
 assert "refused" in replan.result["message"] and "farthest" in replan.result["message"], (
     "a target beyond the reach should be refused, naming the farthest point")
+replan.set(x=0.6)
+print(f"replanned 0.60 m in {replan.result['plan_time']:.2f} s: "
+      f"landing error {100 * replan.result['jump'].landing_error:.1f} cm")
+assert 0.0 < replan.result["plan_time"] < 30.0, "an uncached target is planned anew"
 replan.set(x=x_show)
 assert replan.result["jump"] is jumps[x_show], "back at the start the panel shows the jump"
 

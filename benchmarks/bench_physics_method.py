@@ -116,8 +116,8 @@ def run(quick: bool = False) -> str:
          100.0 * float(np.mean(np.array(bal) & np.array(still))) if bal else float("nan"),
          ""],
         ["check_physics ok (%)", 100.0 * float(np.mean(ok)) if ok else float("nan"), "100"],
-        ["energy residual max (of largest term)", float(np.max(resid)) if resid else
-         float("nan"), "small"],
+        ["energy residual max (of the largest term or peak kinetic energy)",
+         float(np.max(resid)) if resid else float("nan"), "small"],
         ["peak ground force in the push, median (body weights)", _pct(push, 50),
          "people about 2-3"],
         ["peak ground force of the landing, median (body weights)", _pct(land, 50), ""],

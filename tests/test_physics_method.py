@@ -83,6 +83,10 @@ def test_energy_ledger_and_forces(jump):
     v = np.asarray(jump.takeoff_velocity, float)
     given = 0.5 * jump.motion.rig.mass * float(v @ v)
     assert abs(sim.energy.residual) < 0.03 * given, (sim.energy.summary(), given)
+    # the ledger's own scale is that flow: its peak kinetic energy is at least the takeoff's
+    assert sim.energy.peak_kinetic >= given > sim.energy.kinetic_change
+    assert sim.energy.scale >= given
+    assert sim.energy.relative_residual < 0.03, sim.energy.summary()
     assert np.isfinite(sim.peak_grf_bw) and sim.peak_grf_bw > 1.0
     assert np.all(np.isfinite(sim.grf))
 

@@ -124,6 +124,8 @@ class EnergyLedger:
     kinetic_change, spring_work, gravity_work, actuator_work, contact_work, limit_work,
     damping_work, residual : float
         Joules.
+    peak_kinetic : float
+        The largest kinetic energy the body had over the steps, J.
     """
 
     kinetic_change: float
@@ -134,13 +136,18 @@ class EnergyLedger:
     limit_work: float
     damping_work: float
     residual: float
+    peak_kinetic: float = 0.0
 
     @property
     def scale(self) -> float:
-        """The largest term of the ledger, J: what the residual is small against."""
+        """What the residual is small against, J: the largest term of the ledger, or the
+        largest kinetic energy the body had, whichever is larger. A run from rest to rest
+        (a jump that stands again) nets every term to a few joules although hundreds flowed
+        in and out on the way; against those net terms its few joules of integration error
+        would read as 100 %."""
         return max(abs(self.kinetic_change), abs(self.spring_work), abs(self.gravity_work),
                    abs(self.actuator_work), abs(self.contact_work), abs(self.limit_work),
-                   abs(self.damping_work), 1e-12)
+                   abs(self.damping_work), abs(self.peak_kinetic), 1e-12)
 
     @property
     def relative_residual(self) -> float:
@@ -778,4 +785,5 @@ def _ledger(em, sens: np.ndarray, lay: dict, dt: float, angles: np.ndarray) -> E
     spring_w = float(spring[0] - spring[-1])
     grav_w = float(grav[0] - grav[-1])
     residual = kinetic - (spring_w + grav_w + act_w + lim_w + damp_w + con_w)
-    return EnergyLedger(kinetic, spring_w, grav_w, act_w, con_w, lim_w, damp_w, residual)
+    return EnergyLedger(kinetic, spring_w, grav_w, act_w, con_w, lim_w, damp_w, residual,
+                        float(ek.max()))

@@ -520,6 +520,7 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         batch = [u0[a]] + [u0[a] + sgn * PROBE[a] * e for e in np.eye(3) for sgn in (-1, 1)]
     else:
         batch = None
+    base = u0.copy()                             # the commands the aim does not move
     rnd = 0
     for rnd in range(1, AIM_ROUNDS + 1):
         if batch is None:
@@ -527,7 +528,7 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
             ref = best[0][a] if best is not None else u0[a]
             sol = _fit_solve(np.array(seen), want, ref, STEP_LIMIT[a], scale)
             batch = [sol] + [sol + FIT_STEP[a] * e for e in np.eye(3)]
-        cmds = np.repeat(u0[None], len(batch), axis=0)
+        cmds = np.repeat(base[None], len(batch), axis=0)
         cmds[:, a] = np.array(batch)
         cmds = np.clip(cmds, ea.LOWER, ea.UPPER)
         # the engine is deterministic: a command it has already run is looked up, not rerun
@@ -551,9 +552,9 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         if best is not None and best_score < AIM_TOLERANCE:
             break
         if len(seen) < 4:                   # too few takeoffs to fit: push faster
-            faster = u0.copy()
-            faster[1] *= 1.0 + 0.3 * rnd
-            batch = [faster[a]]
+            base = u0.copy()
+            base[1] *= 1.0 + 0.3 * rnd
+            batch = [base[a]]
     if best is None:
         return None, None, None, runs, rnd, seen
     return best[0], best[1], best[2], runs, rnd, seen

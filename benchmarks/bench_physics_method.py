@@ -3,7 +3,9 @@ energy ledger, ground force and planning time over targets across the reachable 
 
 Targets: seeded uniform draws of the distance on the flat floor (y = 0: the engine has no
 platforms), from the start to 95 % of the farthest point the method plans
-(:func:`jumplab.controller.engine_plan.farthest_physics`), 200 in 2D (8 with ``--quick``).
+(:func:`jumplab.controller.engine_plan.farthest_physics`), 200 (8 with ``--quick``). In 3D
+(:mod:`benchmarks.bench_physics_method_3d`) each target also has a seeded uniform direction
+on the floor, and the character faces it (``face_target=True``).
 Each plan is timed warm (the rig's engine model, reach and command table built once before).
 ``check_physics`` is run with the engine's friction coefficient
 (:data:`jumplab.physics.mjcf.DEFAULT_FRICTION`): the motion is the engine's, and its feet may
@@ -44,12 +46,21 @@ AT_REST = 0.1
 def _targets(rig, n: int, seed: int = 0) -> list[np.ndarray]:
     rng = np.random.default_rng(seed)
     out = []
-    far = ep.farthest_physics(rig, np.array([3.0, 0.0]))
+    ahead = np.zeros(rig.dim)
+    ahead[0] = 3.0
+    far = ep.farthest_physics(rig, ahead)
     for _ in range(n):
-        y = 0.0
         x = float(rng.uniform(0.0, 0.95 * max(far[0], 0.0)))
-        out.append(np.array([x, y]))
+        if rig.dim == 2:
+            out.append(np.array([x, 0.0]))
+        else:
+            psi = float(rng.uniform(-np.pi, np.pi))
+            out.append(np.array([x * np.cos(psi), 0.0, -x * np.sin(psi)]))
     return out
+
+
+def _where(tgt) -> str:
+    return "(" + ", ".join(f"{float(c):.3f}" for c in tgt) + ")"
 
 
 def _pct(a, q) -> float:
@@ -57,10 +68,17 @@ def _pct(a, q) -> float:
 
 
 def run(quick: bool = False) -> str:
-    rig = jl.humanoid_2d()
+    return measure(jl.humanoid_2d(), quick)
+
+
+def measure(rig, quick: bool = False) -> str:
+    """The table for ``rig`` (2D or 3D)."""
     n = 8 if quick else 200
     targets = _targets(rig, n)
-    ep.plan_physics(rig, (0.3, 0.0))                    # warm: model, reach, command table
+    face = rig.dim == 3
+    warm = np.zeros(rig.dim)
+    warm[0] = 0.3
+    ep.plan_physics(rig, warm)                          # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
     push_f, land_f, still = [], [], []
@@ -68,11 +86,10 @@ def run(quick: bool = False) -> str:
     for tgt in targets:
         t0 = time.perf_counter()
         try:
-            jump = jl.plan_jump(rig, tgt, method="physics")
+            jump = jl.plan_jump(rig, tgt, method="physics", face_target=face)
         except jl.JumpLabError as exc:
             refused += 1
-            rows.append([f"({tgt[0]:.3f}, {tgt[1]:.2f})", "refused", str(exc)[:160], "", "", "",
-                         ""])
+            rows.append([_where(tgt), "refused", str(exc)[:160], "", "", "", ""])
             continue
         times.append(time.perf_counter() - t0)
         sim = jump.options["simulation"]
@@ -97,14 +114,15 @@ def run(quick: bool = False) -> str:
         push_f.append(float(sim.grf[f0:max(f_off, f0 + 1), 1].max() / weight))
         land_f.append(float(sim.grf[f_td:, 1].max() / weight) if f_td < fr.size else np.nan)
         if quick:
-            rows.append([f"({tgt[0]:.2f}, {tgt[1]:.2f})", f"{jump.landing_error * 100:.1f}",
+            rows.append([_where(tgt), f"{jump.landing_error * 100:.1f}",
                          str(jump.balanced), str(rep.ok), f"{sim.energy.relative_residual:.3f}",
                          f"{push[-1]:.1f} / {land[-1]:.1f}", f"{times[-1]:.2f}"])
     err_cm = np.array(err) * 100
     med = float(np.median(times)) if times else float("nan")
     summary = [
-        ["landing error p95 (cm)", _pct(err_cm, 95), "<= 3"],
-        ["landing error max (cm)", float(err_cm.max()) if err else float("nan"), "<= 10"],
+        ["landing error p95 (cm)", _pct(err_cm, 95), "<= 3" if rig.dim == 2 else "<= 5"],
+        ["landing error max (cm)", float(err_cm.max()) if err else float("nan"),
+         "<= 10" if rig.dim == 2 else ""],
         ["landing error median (cm)", _pct(err_cm, 50), ""],
         ["ends standing balanced (%)", 100.0 * float(np.mean(bal)) if bal else float("nan"),
          ">= 95"],
@@ -125,11 +143,12 @@ def run(quick: bool = False) -> str:
          f"{_pct(push_f, 50):.2f} / {_pct(land_f, 50):.2f}", "without impact spikes"],
         ["peak ground force of the whole run, median (body weights)", _pct(peak, 50),
          "incl. the first contact"],
-        ["planning time median (s)", med, "<= 1"],
+        ["planning time median (s)", med, "<= 1" if rig.dim == 2 else "<= 3"],
         ["planning time p95 (s)", _pct(times, 95), f"<= {2 * med:.2f} (2x median)"],
         ["targets planned / refused", f"{len(err)} / {refused}", f"{n} drawn"],
     ]
-    out = "2D, humanoid_2d, targets up to 95 % of the physics method's reach\n\n"
+    out = (f"{rig.dim}D, {rig.name}, targets up to 95 % of the physics method's reach"
+           + (" in every direction, facing the target" if face else "") + "\n\n")
     out += format_table(["measure", "value", "goal"], summary)
     if not quick:           # the full run lists only the refused targets, and why
         rows = [r for r in rows if r[1] == "refused"]

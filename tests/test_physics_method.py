@@ -175,7 +175,7 @@ def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):
     (dict(target=(0.5, 0.0), t_windup=0.01), "t_windup"),
     (dict(target=(0.5, 0.0), fps=5), "fps"),
     (dict(target=(0.5, 0.0), initial_velocity=(1.0, 0.0)), "at rest"),
-    (dict(target=(0.5, 0.0), face_target=True), "3D"),
+    (dict(target=(0.5, 0.0), face_target=True), "3D rig"),
     (dict(target=(0.5, 0.0), n_samples=0), "n_samples"),
     (dict(target=(0.5, 0.2)), "floor"),
 ])
@@ -184,9 +184,40 @@ def test_bad_input(rig, kwargs, match):
         ep.plan_physics(rig, **kwargs)
 
 
-def test_3d_is_refused_clearly():
-    with pytest.raises(jl.JumpLabError, match="2D"):
-        ep.plan_physics(jl.humanoid_3d(), (0.5, 0.0, 0.0))
+@pytest.fixture(scope="module")
+def rig3():
+    return jl.humanoid_3d()
+
+
+@pytest.fixture(scope="module")
+def jump3(rig3):
+    # a target to the front left: the character starts the jump facing it
+    return jl.plan_jump(rig3, (0.3, 0.0, -0.3), method="physics", face_target=True,
+                        n_samples=64)
+
+
+def test_3d_jump_is_the_engines_and_lands_facing_the_target(jump3):
+    sim = jump3.options["simulation"]
+    np.testing.assert_allclose(jump3.motion.com, sim.motion.com)
+    assert jump3.landing.shape == (3,) and jump3.takeoff_velocity.shape == (3,)
+    assert jump3.yaw == pytest.approx(np.pi / 4)
+    assert jump3.landing_error < 0.05, jump3.landing_error
+    # the push and the flight stay in the plane the character faces (left and right mirror
+    # each other): the takeoff velocity points at the target
+    v = jump3.takeoff_velocity
+    assert abs(v[0] + v[2]) < 1e-6 * np.linalg.norm(v), v
+    assert v[0] > 0 and v[1] > 0
+    # the ledger closes and the flight is the engine's under Newton-Euler
+    assert sim.energy.relative_residual < 0.05, sim.energy.relative_residual
+    stop = int(round(jump3.t_touchdown * jump3.motion.fps)) + 3
+    rep = jl.check_physics(_frames(jump3.motion, stop), mu=DEFAULT_FRICTION)
+    others = [k for k in rep.failed if k != "cop_inside_support"]
+    assert not others, rep.summary()
+
+
+def test_3d_sideways_target_needs_face_target(rig3):
+    with pytest.raises(jl.JumpLabError, match="face_target=True"):
+        ep.plan_physics(rig3, (0.3, 0.0, 0.2))
 
 
 def test_summary_and_the_landing_peak_force(jump):

@@ -141,8 +141,9 @@ class AimResult:
 
 
 def angular_momentum(runner, states) -> np.ndarray:
-    """Whole-body angular momentum about the CoM (2D: about +z, kg m²/s) of engine states
-    (B, nstate)."""
+    """Whole-body angular momentum about the CoM of engine states (B, nstate), kg m²/s, about
+    the pitch axis +z (2D: the scalar; 3D: the z component, the sagittal spin of a jump along
+    +x), shape (B,)."""
     from ..physics import momentum as mo
 
     em = runner.em
@@ -150,9 +151,10 @@ def angular_momentum(runner, states) -> np.ndarray:
     qp = states[:, 1:1 + nq]
     qv = states[:, 1 + nq:1 + nq + nv]
     ang, rp, rr = em.pose(qp)
-    return np.asarray(mo.momentum(runner.rig, ang, rp, rr, qv[:, em.dof_qvel],
-                                  qv[:, em.root_qvel[:2]],
-                                  root_angular_velocity=qv[:, em.root_qvel[2]]).angular)
+    rates, v, w = em.rates(qp, qv)
+    lz = np.asarray(mo.momentum(runner.rig, ang, rp, rr, rates, v,
+                                root_angular_velocity=w).angular)
+    return lz if runner.rig.dim == 2 else lz[..., 2]
 
 
 def first_flight(touching: np.ndarray, dt: float, start: int = 0) -> int | None:

@@ -49,6 +49,15 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
 that is the motion; the engine is deterministic, so it is the chosen candidates' run.
+
+**2D and 3D.** The jump goes the way the character faces, +x, in its sagittal plane: in 3D the
+crouch samples are kept in that plane and every set point is the same for the left and the
+right side, so the engine's run mirrors itself (the CoM stays at z = 0 to round-off) and the
+aim reads the spin about the pitch axis +z. A sideways target needs ``face_target=True``: the
+plan is made facing +x and the official run starts from the rest pose turned by the yaw
+toward the target (:func:`~.plan.facing_yaw`); the floor and gravity are the same in every
+direction, so it is the same jump turned. Without it, a target off the sagittal plane is
+refused (the character does not jump sideways).
 """
 
 from __future__ import annotations
@@ -65,6 +74,7 @@ from ..stages import Stage, advance
 from . import engine_aim as ea
 from . import engine_thrust as et
 from .path import DEFAULT_APEX_HEIGHT, VERTICAL_RADIUS, vertical_apex
+from .plan import facing_yaw, yaw_matrix
 
 __all__ = ["plan_physics", "farthest_physics", "DEFAULT_APEX_HEIGHT", "DEFAULT_T_WINDUP",
            "VERTICAL_RADIUS", "LANDING_TOLERANCE", "CORRECTIONS", "EngineThrust", "EngineLanding",
@@ -86,7 +96,8 @@ SETTLE_TIME = 1.5
 #: Landing candidates: absorbing crouch depth (m), extra trunk lean (rad), duration (s).
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))
-#: Angular momentum about the CoM the first aim asks at takeoff, kg m²/s (2D, about +z).
+#: Angular momentum about the CoM the first aim asks at takeoff, kg m²/s (about +z, the pitch
+#: axis).
 SPIN_START = 0.0
 #: Trunk pitch at touchdown the aim asks for, rad (root rotation about +z; 0 upright).
 PITCH_WANT = 0.0
@@ -281,9 +292,12 @@ def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g
                                                             initial_velocity, rig.dim)):
         raise JumpLabError("the physics method starts standing at rest: give "
                            "initial_velocity=None (or use method='energy' or 'torque')")
-    if rig.dim != 2:
-        raise JumpLabError("the physics method plans 2D jumps so far: use a 2D rig "
-                           "(jl.humanoid_2d()) or method='energy' / 'torque' in 3D")
+    if rig.dim == 3 and not face_target and abs(float(tgt[2])) > GROUND_TOLERANCE:
+        raise JumpLabError(
+            f"the physics method jumps the way the character faces (+x, in its sagittal "
+            f"plane): the target is {float(tgt[2]):g} m to the side (z); give "
+            f"face_target=True (the character then starts the jump facing the target) or a "
+            f"target with z = 0")
     if abs(float(tgt[1])) > GROUND_TOLERANCE:
         raise JumpLabError(
             f"the engine's floor is flat at y = 0, so the physics method lands only on it: got "
@@ -293,12 +307,43 @@ def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g
 
 
 def _air_inertia(model, air=None) -> float:
-    """Locked inertia about the CoM of the touchdown pose, kg m² (2D)."""
+    """Locked inertia about the CoM of the touchdown pose about the pitch axis +z, kg m²."""
     from ..physics import momentum as mo
 
     q = et.flight_pose(model.rig) if air is None else air
-    return float(mo.locked_inertia(model.rig, q, model.standing_pelvis,
-                                   model.rotation(np.zeros(1))[0]))
+    inertia = np.asarray(mo.locked_inertia(model.rig, q, model.standing_pelvis,
+                                           model.rotation(np.zeros(1))[0]))
+    return float(inertia if model.dim == 2 else inertia[2, 2])
+
+
+def _turned_rest(rig, yaw: float):
+    """The rig's rest pose (angles, root position, root rotation) turned by ``yaw`` about +y
+    through the origin (3D; the rest pose itself for yaw 0)."""
+    pose = rig.rest_pose()
+    if yaw == 0.0:
+        return pose
+    from scipy.spatial.transform import Rotation
+
+    q, rp, rr = pose
+    turn = Rotation.from_rotvec([0.0, yaw, 0.0])
+    return q, turn.apply(rp), (turn * Rotation.from_rotvec(rr)).as_rotvec()
+
+
+def _pitch(root_rotation) -> np.ndarray:
+    """The pelvis's pitch, rad (about +z, backward positive), of root rotations: (...,) in 2D
+    (the rotation itself) or rotation vectors (..., 3) in 3D (the elevation of the pelvis's
+    forward axis +x toward +y), shape (...,).
+
+    >>> float(_pitch(np.array([0.0, 0.0, 0.3])))
+    0.3
+    """
+    rr = np.asarray(root_rotation, dtype=float)
+    if rr.ndim == 0 or rr.shape[-1] != 3:
+        return rr
+    from ..skeleton import rotvec_to_matrix
+
+    fwd = rotvec_to_matrix(rr)[..., :, 0]
+    return np.arctan2(fwd[..., 1], np.hypot(fwd[..., 0], fwd[..., 2]))
 
 
 def _touchdown_offset(model, air=None) -> np.ndarray:
@@ -365,6 +410,9 @@ def _choose_windup(model, path, n, seed, seg_share, share):
 
     rig = model.rig
     pts = wu.sample_prism(model, n, seed)
+    if model.dim == 3:
+        # the jump is sagittal (along +x, left and right mirror each other): the crouch too
+        pts[:, 2] = float(model.start_centroid[2])
     q, lean, ok = wu.balanced_pose(model, pts)
     rot = model.rotation(lean)
     com = rig.com(q, pts, rot)
@@ -466,7 +514,7 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
         c_off = run.com[i, k_off - k0] if k_off >= k0 else start[3][0]
         v_off = run.com_velocity[i, k_off - k0] if k_off >= k0 else start[3][1]
         out.append(_Shot(cmds[i].copy(), float(times[k_off]), np.array(c_off),
-                         np.array(v_off), k, landing, state.copy(), float(pose[2]),
+                         np.array(v_off), k, landing, state.copy(), float(_pitch(pose[2])),
                          float(np.linalg.norm(miss)), k_sw=k_sw, state_sw=state_sw.copy()))
     if trace is not None:
         trace.extend((phase, sh.error, sh.pitch) for sh in out if sh is not None)
@@ -757,7 +805,7 @@ def _landing_outcome(runner, model, run):
     margin = balance.balance_margin(com, pts, mask=touching)
     capture = balance.balance_margin(xi, pts, mask=touching)
     spine = rig.dof_names.index("spine.flex") if "spine.flex" in rig.dof_names else None
-    pitch = rr[:, -1] - (a[:, -1, spine] if spine is not None else 0.0)
+    pitch = _pitch(rr[:, -1]) - (a[:, -1, spine] if spine is not None else 0.0)
     return fell, margin, capture, np.linalg.norm(v, axis=-1), pitch
 
 
@@ -894,8 +942,13 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     from .model import rig_model
     from .plan import Jump
 
-    tgt, tw, n, fps, g = _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps,
-                                   seed, g, face_target, initial_velocity)
+    tgt_world, tw, n, fps, g = _validate(rig, target, t_air, apex_height, t_windup, n_samples,
+                                         fps, seed, g, face_target, initial_velocity)
+    # the plan is made facing +x; with face_target the engine's run starts turned by yaw about
+    # +y (the floor and gravity are the same in every direction, so that is the same jump)
+    yaw = facing_yaw(tgt_world) if face_target else 0.0
+    turn = yaw_matrix(yaw) if rig.dim == 3 else np.eye(rig.dim)
+    tgt = turn.T @ tgt_world
     model = rig_model(rig)
     runner = et.engine_runner(rig, g, fps)
     dt = runner.dt
@@ -922,7 +975,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     if need > reach.v_max:
         far = _farthest(start, tgt, reach.v_max, g, offset, need_speed)
         raise UnreachableTargetError(
-            tgt, far, reach.v_max,
+            tgt_world, turn @ far, reach.v_max,
             f"it needs {need:.3f} m/s; the engine's character takes off at up to "
             f"{reach.v_max:.3f} m/s (physics method)")
 
@@ -977,14 +1030,17 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
 
     # ------------------------------------------------------------ the official run
-    sim = sim_mod._run(rig, rig.rest_pose(), t0=0.0, duration=(n_frames - 1) / fps, fps=fps,
-                       control="track", reference=(times, ref), target=tgt, g=g, jump=None,
-                       options={}, controls_from=(k_td, recorded))
+    sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0, duration=(n_frames - 1) / fps,
+                       fps=fps, control="track", reference=(times, ref), target=tgt_world, g=g,
+                       jump=None, options={}, controls_from=(k_td, recorded))
     motion, t_off, t_td = _stages(sim, tw, aim_r.takeoff_time, float(times[k_td]))
-    v_off = aim_r.takeoff_velocity
-    c_off = aim_r.takeoff_com
+    # the aim's states are the character's (facing +x); the jump's are the world's
+    v_off = turn @ aim_r.takeoff_velocity
+    c_off = turn @ aim_r.takeoff_com
+    landing = turn @ landing
+    predicted = turn @ predicted
     t_air_sim = t_td - t_off
-    error = float(np.linalg.norm(landing - tgt))
+    error = float(np.linalg.norm(landing - tgt_world))
     corrections = max(sum(p == "takeoff aim" for p, _, _ in trace) - 1, 0)
     thrust = EngineThrust(
         commands=aim_r.commands.copy(), spin=float(aim_r.spin), t_thrust=float(t_off - tw),
@@ -1011,13 +1067,15 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     budget = EnergyBudget.from_takeoff(elastic=stored, mass=model.mass,
                                        velocity=np.asarray(v_off, float), rise=rise, g=g)
     return Jump(
-        target=tgt, landing=landing.copy(), landing_error=error,
-        takeoff_velocity=np.asarray(v_off, float), planned_velocity=np.asarray(path.v0, float),
+        target=tgt_world, landing=landing.copy(), landing_error=error,
+        takeoff_velocity=np.asarray(v_off, float),
+        planned_velocity=turn @ np.asarray(path.v0, float),
         t_air=float(t_air_sim), t_windup=tw, t_thrust=float(t_off - tw), method="physics",
         motion=motion, balanced=bool(sim.balanced and not sim.fell),
         windup=win.replace(angles=q_w), budget=budget,
-        path=np.asarray(path.path(), float), estimate=path, thrust=thrust, flight=flight,
-        landed=landed, max_speed=float(reach.v_max), stages=tuple(visited), yaw=0.0,
+        path=np.asarray(path.path(), float) @ turn.T, estimate=path, thrust=thrust,
+        flight=flight, landed=landed, max_speed=float(reach.v_max), stages=tuple(visited),
+        yaw=float(yaw),
         options={"seed": int(seed), "n_samples": n, "fps": fps, "simulation": sim,
                  "engine_runs": runs},
     )

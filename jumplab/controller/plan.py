@@ -30,7 +30,7 @@ from .reach import check_reach, farthest_reachable, max_takeoff_speed
 from .thrust import ThrustResult, solve_thrust
 
 __all__ = ["plan_jump", "Jump", "METHODS", "DEFAULT_T_WINDUP", "DEFAULT_SAMPLES",
-           "MAX_WINDUP_ACCELERATION", "MAX_THRUST_CORRECTIONS"]
+           "MAX_WINDUP_ACCELERATION", "MAX_THRUST_CORRECTIONS", "yaw_matrix", "facing_yaw"]
 
 #: The controller's methods: the seed's two, and "physics" (the jump is an engine simulation,
 #: :mod:`.engine_plan`).
@@ -244,9 +244,27 @@ def _check_windup_acceleration(path: PathEstimate, g: float) -> None:
         )
 
 
-def _yaw_matrix(psi: float) -> np.ndarray:
+def yaw_matrix(psi: float) -> np.ndarray:
+    """Rotation by ``psi`` rad about +y (up), shape (3, 3): +x turns toward -z.
+
+    >>> bool(np.allclose(yaw_matrix(np.pi / 2) @ [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]))
+    True
+    """
     c, s = np.cos(psi), np.sin(psi)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def facing_yaw(target) -> float:
+    """The yaw (rad about +y) that turns +x, the way a character faces, toward the ground
+    point ``target`` (3,); 0 for a target straight above or at the start.
+
+    >>> round(facing_yaw([1.0, 0.0, -1.0]), 6)
+    0.785398
+    """
+    t = np.asarray(target, dtype=float)
+    if np.hypot(t[0], t[2]) <= 1e-12:
+        return 0.0
+    return float(np.arctan2(-t[2], t[0]))
 
 
 def plan_jump(
@@ -301,7 +319,9 @@ def plan_jump(
         Frame rate of the motion.
     face_target : bool
         3D only: turn (yaw about +y) during the windup to face the target; otherwise the
-        character jumps in any direction without turning.
+        character jumps in any direction without turning. The physics method jumps only the
+        way the character faces: with ``face_target`` it starts the jump facing the target,
+        and without it a target to the side is refused.
     g : float
         Gravitational acceleration, m/s².
     form : ``"true"`` or ``"seed"``
@@ -364,8 +384,8 @@ def plan_jump(
     vi = None if initial_velocity is None else check_vector("initial_velocity",
                                                             initial_velocity, dim)
     if face_target and np.hypot(tgt[0], tgt[2]) > 1e-12:
-        yaw = float(np.arctan2(-tgt[2], tgt[0]))
-        rot = _yaw_matrix(yaw)
+        yaw = facing_yaw(tgt)
+        rot = yaw_matrix(yaw)
         local = rot.T @ tgt
         if vi is not None:
             vi = rot.T @ vi
@@ -460,14 +480,14 @@ def plan_jump(
         acc = motion.com_acceleration.copy()
         v_air = fly.com_velocity
         if yaw != 0.0:
-            v_air = v_air @ _yaw_matrix(yaw).T
+            v_air = v_air @ yaw_matrix(yaw).T
         vel[a_sel] = v_air
         acc[a_sel] = path.gravity
         motion = motion.replace(com_velocity=vel, com_acceleration=acc)
 
     # ---------------------------------------------------------------- results
     def world(v):
-        return _yaw_matrix(yaw) @ v if yaw != 0.0 else np.asarray(v, float)
+        return yaw_matrix(yaw) @ v if yaw != 0.0 else np.asarray(v, float)
 
     landing = world(fly.landing)
     rise = float(thr.takeoff_com[1] - thr.table.com[0, 0, 1])

@@ -802,6 +802,33 @@ class EngineModel:
                                                      np.broadcast_to(w, batch + (3,)))
         return out
 
+    def rates(self, qpos, qvel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Rig velocities ``(angle_rates (..., n_dof), root_velocity (..., dim),
+        root_angular_velocity)`` of engine ``qpos`` (..., nq) and ``qvel`` (..., nv): the
+        inverse of :meth:`qvel` (the pelvis's world angular velocity, (...,) in 2D and
+        (..., 3) in 3D).
+
+        >>> import jumplab as jl
+        >>> em = engine_model(jl.humanoid_3d())
+        >>> q, rp, rr = jl.humanoid_3d().rest_pose()
+        >>> rr = np.array([0.1, -0.3, 0.2])
+        >>> qv = em.qvel(np.full(26, 0.5), [1.0, 2.0, 3.0], [0.4, -0.2, 0.7], root_rotation=rr)
+        >>> _, v, w = em.rates(em.qpos(q, rp, rr), qv)
+        >>> bool(np.allclose(v, [1, 2, 3]) and np.allclose(w, [0.4, -0.2, 0.7]))
+        True
+        """
+        from ..skeleton import rotvec_to_matrix
+
+        qp = np.asarray(qpos, dtype=float)
+        qv = np.asarray(qvel, dtype=float)
+        rates = qv[..., self.dof_qvel]
+        if self.dim == 2:
+            return rates, qv[..., self.root_qvel[:2]], qv[..., self.root_qvel[2]]
+        _, _, rr = self.pose(qp)
+        r = rotvec_to_matrix(rr) @ _rest_matrix(self.rig, 0)
+        w = np.einsum("...ij,...j->...i", r, qv[..., self.root_qvel[3:]])
+        return rates, self.from_world(qv[..., self.root_qvel[:3]]), w
+
     def control(self, angles, angle_rates=None) -> np.ndarray:
         """Actuator controls (..., n_dof) that make the PD track ``angles`` with the seed's
         error derivative: ``ctrl = q_ref + (kv / kp) q̇_ref``, so the actuator force is

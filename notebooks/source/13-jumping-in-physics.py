@@ -28,6 +28,7 @@
 #   set it beside the engine's measured forces and a leg spring whose stiffness you slide
 # - put the torque, energy and physics methods side by side in the engine, on the same targets
 # - replan the physics jump with a slider
+# - plan a 3D jump toward a target to the side (`face_target=True`)
 #
 # Sliders update their plots when released. Exercises end with a self-check: replace the `...` with your answer and run the cell.
 
@@ -941,6 +942,81 @@ t_planned = [jumps[x].estimate.t_air for x in targets]
 assert np.all(np.diff(t_planned) > 0), "the planned air time should grow with the distance"
 
 # %% [markdown]
+# ## 8. In 3D: facing the target
+#
+# The same controller plans `humanoid_3d`. It jumps the way the character faces, +x, in its
+# sagittal plane: the crouch samples stay in that plane and every set point is the same for
+# the left and the right side, so the engine's run mirrors itself. A target off to the side
+# needs `face_target=True`: the plan is made facing +x, and the jump's engine run starts
+# from the rest pose turned about the vertical toward the target. Floor and gravity are the
+# same in every direction, so the turned run is the same jump. Without `face_target` a target
+# to the side is refused: the character does not jump sideways.
+#
+# The first 3D plan also builds the 3D rig's engine model, its reach and its table of first
+# guesses; the time printed includes them.
+
+# %%
+rig3 = jl.humanoid_3d()
+target3 = (0.35, 0.0, -0.35)                 # front left, 0.49 m away
+t0 = time.perf_counter()
+jump3 = jl.plan_jump(rig3, target3, method="physics", face_target=True)
+time3 = time.perf_counter() - t0
+sim3 = jump3.options["simulation"]
+v3 = jump3.takeoff_velocity
+side = np.array([1.0, 0.0, 1.0]) / np.sqrt(2.0)    # across the line from start to target
+print(f"planned in {time3:.1f} s (with the 3D rig's engine model, reach and table); turned "
+      f"{np.degrees(jump3.yaw):.1f}° toward the target")
+print(f"simulated landing {np.round(jump3.landing, 3)} m: error {100 * jump3.landing_error:.2f} "
+      f"cm; takeoff velocity {np.round(v3, 3)} m/s, across the line of the jump "
+      f"{abs(v3 @ side):.1e} m/s")
+print(f"balanced at the end: {jump3.balanced}; fell: {sim3.fell}; energy ledger residual "
+      f"{sim3.energy.relative_residual:.3f}")
+stop3 = int(round(jump3.t_touchdown * jump3.motion.fps)) + 3
+keep3 = {f: getattr(jump3.motion, f)[:stop3] for f in (
+    "times", "angles", "root_position", "root_rotation", "positions", "rotations", "com",
+    "com_velocity", "com_acceleration", "contact_points", "on_ground", "muscle_forces")}
+rep3 = jl.check_physics(jump3.motion.replace(stages=jump3.motion.stages[:stop3], **keep3),
+                        mu=DEFAULT_FRICTION)
+print("Newton-Euler up to the touchdown:", rep3.summary())
+assert abs(jump3.yaw - np.pi / 4) < 1e-9, (
+    "the character should face the target: 45° to the left")
+assert jump3.landing_error < 0.05, "the 3D physics jump should land within 5 cm here"
+assert abs(v3 @ side) < 1e-6 * np.linalg.norm(v3), (
+    "the push should stay in the plane the character faces")
+assert np.array_equal(jump3.motion.com, sim3.motion.com), "the frames must be the engine's"
+try:
+    jl.plan_jump(rig3, target3, method="physics")
+    raise AssertionError("a target to the side without face_target should be refused")
+except jl.JumpLabError as err:
+    print("without face_target:", err)
+
+# %%
+fig = plt.figure(figsize=(10, 4.2))
+ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+scene3 = make_scene(3, "mpl", ax=ax3)
+draw_ground(scene3, world_box(jump3.motion, np.reshape(jump3.target, (1, -1))))
+draw_target(scene3, jump3.target)
+draw_ghosts(scene3, jump3.motion, every=10)
+scene3.fit()
+ax3.set_title("the 3D physics jump, every 10th frame", fontsize=9)
+ax_top = fig.add_subplot(1, 2, 2)
+ax_top.plot(jump3.motion.com[:, 0], -jump3.motion.com[:, 2], color="k", label="CoM")
+ax_top.plot(*jump3.target[[0]], -jump3.target[2], "r+", ms=12, label="target")
+ax_top.plot(jump3.landing[0], -jump3.landing[2], "bx", ms=8, label="simulated landing")
+ax_top.set_xlabel("x, forward at the start (m)")
+ax_top.set_ylabel("-z, to the left (m)")
+ax_top.set_aspect("equal")
+ax_top.set_title("seen from above: a straight line to the target", fontsize=9)
+ax_top.legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+
+# %% [markdown]
+# The 3D benchmark (`python -m benchmarks physics_method_3d`, 200 targets in every direction,
+# each faced) measures the rest: how often such jumps land within 5 cm, how often they end
+# standing, and how long they take to plan.
+
+# %% [markdown]
 # ## Summary
 #
 # - The physics method's jump is an engine run: springs, PD actuators, gravity and the
@@ -953,6 +1029,8 @@ assert np.all(np.diff(t_planned) > 0), "the planned air time should grow with th
 # - It lands within a centimetre of the target in the engine on some targets (section 6 says
 #   which), where the seed's plans, simulated, miss by decimetres and fall. Where it misses,
 #   and how its landings end, sections 2 and 6 say what it does today: measured, not promised.
+# - In 3D the same controller jumps in the plane the character faces; with `face_target`
+#   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body
 #   within two decimetres, so its landings peak near ten body weights and more; a leg
 #   spring as stiff as people's sinks decimetres and peaks at a few body weights.

@@ -145,6 +145,21 @@ def test_qvel_and_pd_control_mapping():
     assert np.all(em.torque_limit > 0)
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+def test_rates_invert_qvel(dim):
+    rig = jl.humanoid_2d() if dim == 2 else RIG3
+    em = mjcf.engine_model(rig)
+    q, rp, rr = (a[0] for a in random_poses(rig, 1, seed=5))
+    rng = np.random.default_rng(6)
+    qd, v = rng.normal(size=rig.n_dof), rng.normal(size=dim)
+    w = rng.normal() if dim == 2 else rng.normal(size=3)
+    qv = em.qvel(qd, v, w, root_rotation=None if dim == 2 else rr)
+    qd2, v2, w2 = em.rates(em.qpos(q, rp, rr), qv)
+    np.testing.assert_allclose(qd2, qd, atol=1e-12)
+    np.testing.assert_allclose(v2, v, atol=1e-12)
+    np.testing.assert_allclose(w2, w, atol=1e-12)
+
+
 def test_engine_model_is_cached_per_rig():
     assert mjcf.engine_model(RIG2) is mjcf.engine_model(RIG2)
     assert mjcf.engine_model(RIG2, friction=0.5) is not mjcf.engine_model(RIG2)

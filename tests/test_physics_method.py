@@ -215,6 +215,24 @@ def test_3d_jump_is_the_engines_and_lands_facing_the_target(jump3):
     assert not others, rep.summary()
 
 
+def test_3d_turned_jump_is_the_straight_jump_turned(rig3, jump3):
+    # the floor and gravity are the same in every direction: the engine's run toward the
+    # front left is the run straight ahead to the same distance, turned by the yaw (to
+    # round-off)
+    from jumplab.controller.plan import yaw_matrix
+
+    # the same target in the character's frame, to the last bit (the aim is a chain of
+    # choices, so a target 1e-16 m away may plan another jump)
+    local = yaw_matrix(jump3.yaw).T @ np.array([0.3, 0.0, -0.3])
+    ahead = jl.plan_jump(rig3, local, method="physics", n_samples=64)
+    assert ahead.yaw == 0.0
+    turned = ahead.motion.com @ yaw_matrix(jump3.yaw).T
+    np.testing.assert_allclose(jump3.motion.com, turned, atol=1e-6)
+    np.testing.assert_allclose(jump3.landing, yaw_matrix(jump3.yaw) @ ahead.landing,
+                               atol=1e-6)
+    assert jump3.balanced == ahead.balanced
+
+
 def test_3d_sideways_target_needs_face_target(rig3):
     with pytest.raises(jl.JumpLabError, match="face_target=True"):
         ep.plan_physics(rig3, (0.3, 0.0, 0.2))

@@ -197,13 +197,17 @@ def takeoffs(runner, model, state0, times, win, tw, u):
     c0 = np.full((b, model.dim), np.nan)
     v0 = np.full((b, model.dim), np.nan)
     lz = np.full(b, np.nan)
+    flew, steps = [], []
     for i in range(b):
         k = first_flight(run.touching[i], runner.dt, k_w)
         if k is not None:
             t_off[i] = times[k]
             c0[i] = run.com[i, k]
             v0[i] = run.com_velocity[i, k]
-            lz[i] = angular_momentum(runner, run.state[i, k - 1][None])[0]
+            flew.append(i)
+            steps.append(k - 1)
+    if flew:                                 # one batched momentum for every takeoff
+        lz[flew] = angular_momentum(runner, run.state[flew, steps])
     return t_off, c0, v0, lz
 
 

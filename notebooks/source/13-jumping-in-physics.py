@@ -971,12 +971,7 @@ print(f"simulated landing {np.round(jump3.landing, 3)} m: error {100 * jump3.lan
       f"{abs(v3 @ side):.1e} m/s")
 print(f"balanced at the end: {jump3.balanced}; fell: {sim3.fell}; energy ledger residual "
       f"{sim3.energy.relative_residual:.3f}")
-stop3 = int(round(jump3.t_touchdown * jump3.motion.fps)) + 3
-keep3 = {f: getattr(jump3.motion, f)[:stop3] for f in (
-    "times", "angles", "root_position", "root_rotation", "positions", "rotations", "com",
-    "com_velocity", "com_acceleration", "contact_points", "on_ground", "muscle_forces")}
-rep3 = jl.check_physics(jump3.motion.replace(stages=jump3.motion.stages[:stop3], **keep3),
-                        mu=DEFAULT_FRICTION)
+rep3 = jl.check_physics(until(jump3.motion, jump3.t_touchdown), mu=DEFAULT_FRICTION)
 print("Newton-Euler up to the touchdown:", rep3.summary())
 assert abs(jump3.yaw - np.pi / 4) < 1e-9, (
     "the character should face the target: 45° to the left")

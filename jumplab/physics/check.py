@@ -31,7 +31,9 @@ and judges five checks (design notes, section 7):
 ``cop_inside_support``
     The CoP lies inside the support polygon of the feet's ground contacts
     (:func:`jumplab.balance.balance_margin`, within ``cop_tol`` = 0.05 m), on the loaded
-    frames. A body that has fallen also rests on its limbs: every joint or limb tip outside
+    frames. A frame's force is a second difference over it and its two neighbours, the
+    average of the ground's push over that time, so its support is the contacts of those three
+    frames together: a foot that rocks from heel to toe within a frame has both. A body that has fallen also rests on its limbs: every joint or limb tip outside
     the feet within :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with
     no foot down the ground plane is at that lowest point (head first, it is the head).
 ``angular_momentum_constant_in_flight``
@@ -370,6 +372,25 @@ def _limb_points(motion: Any) -> np.ndarray:
     return np.concatenate([pos, tips], axis=1)
 
 
+def _stencil_contacts(points: np.ndarray, mask: np.ndarray, frames: np.ndarray):
+    """The ground contacts (k, 3 p, dim) and their mask (k, 3 p) of each of ``frames`` (k,)
+    together with those of its two neighbours, from per-frame ``points`` (n, p, dim) and
+    ``mask`` (n, p). A frame's force is the second difference over it and its neighbours,
+    the ground's push averaged over that time, so its support is theirs together: a foot
+    that rocks from heel to toe between two frames has both.
+
+    >>> pts = np.array([[[0.0, 0.0], [0.2, 0.0]]] * 3)
+    >>> m = np.array([[True, False], [True, False], [False, True]])   # heel, heel, toe
+    >>> p, k = _stencil_contacts(pts, m, np.array([1]))
+    >>> sorted(p[0][k[0]][:, 0].tolist())
+    [0.0, 0.0, 0.2]
+    """
+    n, p = mask.shape
+    near = np.clip(np.asarray(frames)[:, None] + np.array([-1, 0, 1]), 0, n - 1)
+    return (points[near].reshape(near.shape[0], 3 * p, points.shape[-1]),
+            mask[near].reshape(near.shape[0], 3 * p))
+
+
 def _support_polygons(points: np.ndarray, mask: np.ndarray) -> np.ndarray:
     """:func:`jumplab.balance.support_polygon` of each frame's ground contacts, computed once
     per distinct set of contacts (planted feet repeat the same polygon frame after frame)."""
@@ -557,8 +578,8 @@ def check_physics(
                 mask.sum(axis=1), 1), low)
         idx = np.flatnonzero(on_ground)
         sup = np.concatenate([cp, limbs], axis=1)
-        smask = np.concatenate([mask, lmask], axis=1)
-        poly = _support_polygons(sup[idx], smask[idx]) if idx.size else None
+        smask = np.concatenate([mask, lmask], axis=1) & on_ground[:, None]
+        poly = _support_polygons(*_stencil_contacts(sup, smask, idx)) if idx.size else None
         if poly is not None:
             support[idx, 0] = poly[..., 0].min(axis=-1)
             support[idx, 1] = poly[..., 0].max(axis=-1)

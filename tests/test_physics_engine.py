@@ -107,6 +107,20 @@ def test_contact_spheres_touch_at_the_rig_contacts(rig):
 
 
 @RIGS
+def test_every_geom_that_meets_the_floor_slides_with_one_friction(rig):
+    # the engine takes the larger coefficient of two touching geoms, and its default is 1: a
+    # limb capsule left at the default would let a fallen body's contacts leave the cone
+    # that check_physics holds the motion to
+    em = mjcf.engine_model(rig, friction=0.6)
+    m = em.model
+    floor = em.floor_geom
+    touching = ((m.geom_contype & m.geom_conaffinity[floor])
+                | (m.geom_conaffinity & m.geom_contype[floor])) != 0
+    assert np.count_nonzero(touching) > len(em.contact_geom) + 1    # limbs as well as feet
+    assert np.all(m.geom_friction[touching, 0] == 0.6)
+
+
+@RIGS
 def test_tendon_length_and_force_equal_the_muscles(rig):
     em = mjcf.engine_model(rig)
     m = em.model
@@ -339,19 +353,11 @@ def test_a_fallen_body_lies_on_the_floor_and_still_passes_the_check():
     sim = simulate(jump)
     assert sim.fell
     assert _lowest_outside_the_feet(sim.motion) > -0.02     # on the floor, not through it
+    # every check holds, the friction cone too: the limbs slide with the feet's coefficient
+    # (when they kept the engine's default of 1, one frame read 1.00 against the 0.84 limit)
     rep = jl.check_physics(sim.motion)
-    others = [k for k in rep.failed if k != "friction_within_cone"]
-    assert not others, rep.summary()
-    # the tumbling body bounces: a frame whose central differences straddle a touchdown
-    # averages flight and impact, and its force may leave the cone (measured: 1.00 against
-    # the 0.84 limit at one such frame on one machine; within the limit on another). Every
-    # other loaded frame stays inside it
-    cone = rep.results["friction_within_cone"]
-    near_change = np.zeros(rep.times.size, dtype=bool)
-    for i in rep.contact_changes:
-        near_change[max(int(i) - 1, 0):int(i) + 2] = True
-    outside = rep.loaded & (rep.friction_ratio > cone.limit)
-    assert not np.any(outside & ~near_change), rep.summary()
+    assert rep.ok, rep.summary()
+    assert rep.results["friction_within_cone"].worst <= mjcf.DEFAULT_FRICTION + 1e-3
     # the reported ground force counts the limbs' contacts: it is M (c'' - g) of the frames
     gap = np.abs(sim.grf - rep.force)[rep.loaded] / rep.weight
     assert np.median(gap) < 0.01 and np.percentile(gap, 90) < 0.1

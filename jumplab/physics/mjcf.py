@@ -38,7 +38,8 @@ What the model keeps of the rig (design notes, section 7):
   too (never with each other), so a body that falls lands on its knees, hands or head instead
   of sinking through the floor; with ``body_contact=False`` they are only drawn.
   ``friction`` is the sliding friction coefficient of foot on floor (default
-  :data:`DEFAULT_FRICTION`, rubber sole on a sports floor).
+  :data:`DEFAULT_FRICTION`, rubber sole on a sports floor); a fallen body's limbs slide with
+  the same coefficient, so every contact keeps to the one cone the check holds motions to.
 - **Muscles.** Each seed muscle is a spatial tendon, a straight line between two sites:
   one at ``r1`` from the crossed joint ``b`` in the frame *before* the muscle's dof, one at
   ``r2`` in the frame *after* it, at the angle ``pi - theta0`` from the first, so the length is
@@ -165,7 +166,8 @@ class EngineOptions:
     Attributes
     ----------
     friction : float
-        Foot-floor sliding friction coefficient.
+        Sliding friction coefficient of the body (feet, and a fallen body's limbs) on the
+        floor.
     timestep : float
         Engine step, s.
     contact_radius : float
@@ -500,8 +502,11 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
             if opt.body_contact and j.name not in contact_geoms_by_body \
                     and j.name not in limb_bodies:
                 limb_bodies.append(j.name)
+            # a fallen body's limbs slide on the floor with the feet's friction (the engine
+            # takes the larger of two geoms' coefficients, and its default is 1)
             w(f'{ind}<geom name={quoteattr(gname)} type="capsule" size="0.02" '
-              f'fromto="0 0 0 {_f(end)}" {kind} {sol} rgba="0.6 0.6 0.7 1"/>')
+              f'fromto="0 0 0 {_f(end)}" {kind} {sol} '
+              f'friction="{opt.friction!r} 0.005 0.0001" rgba="0.6 0.6 0.7 1"/>')
             first = first or gname
         segment_geoms.append(first)
         for gname, centre, sname in contact_geoms_by_body.get(j.name, []):

@@ -33,8 +33,8 @@ and judges five checks (design notes, section 7):
     (:func:`jumplab.balance.balance_margin`, within ``cop_tol`` = 0.05 m), on the loaded
     frames. A frame's force is a second difference over it and its two neighbours, the
     average of the ground's push over that time, so its support is the contacts of those three
-    frames together: a foot that rocks from heel to toe within a frame has both. A body that has fallen also rests on its limbs: every joint or limb tip outside
-    the feet within :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with
+    frames together: a foot that rocks from heel to toe within a frame has both. A body that
+    has fallen also rests on its limbs: every joint or limb tip outside the feet within :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with
     no foot down the ground plane is at that lowest point (head first, it is the head).
 ``angular_momentum_constant_in_flight``
     On the *flight* frames (``motion.on_ground == False``, minus the ``boundary`` frames next

@@ -34,8 +34,9 @@ and judges five checks (design notes, section 7):
     frames. A frame's force is a second difference over it and its two neighbours, the
     average of the ground's push over that time, so its support is the contacts of those three
     frames together: a foot that rocks from heel to toe within a frame has both. A body that
-    has fallen also rests on its limbs: every joint or limb tip outside the feet within :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with
-    no foot down the ground plane is at that lowest point (head first, it is the head).
+    has fallen also rests on its limbs: every joint or limb tip outside the feet within
+    :data:`BODY_SUPPORT_TOL` of the lowest point joins the support, and with no foot down
+    the ground plane is at that lowest point (head first, it is the head).
 ``angular_momentum_constant_in_flight``
     On the *flight* frames (``motion.on_ground == False``, minus the ``boundary`` frames next
     to each contact change), ``|L − L_ref| ≤ tol · I_ref · sqrt(g / ℓ)`` with ``L_ref`` the

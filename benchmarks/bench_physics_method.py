@@ -81,7 +81,7 @@ def measure(rig, quick: bool = False) -> str:
     ep.plan_physics(rig, warm)                          # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
-    push_f, land_f, still = [], [], []
+    push_f, land_f, still, stepped = [], [], [], []
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -97,6 +97,7 @@ def measure(rig, quick: bool = False) -> str:
         err.append(jump.landing_error)
         bal.append(jump.balanced)
         fell.append(sim.fell)
+        stepped.append(jump.landed.step != 0)
         still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
         resid.append(sim.energy.relative_residual)
@@ -133,6 +134,11 @@ def measure(rig, quick: bool = False) -> str:
         [f"balanced and at rest (CoM slower than {AT_REST:g} m/s) at the end (%)",
          100.0 * float(np.mean(np.array(bal) & np.array(still))) if bal else float("nan"),
          ""],
+        ["landed with a recovery step (%)",
+         100.0 * float(np.mean(stepped)) if stepped else float("nan"), ""],
+        ["balanced of those that stepped (%)",
+         100.0 * float(np.mean(np.array(bal)[np.array(stepped, bool)]))
+         if any(stepped) else float("nan"), ""],
         ["check_physics ok (%)", 100.0 * float(np.mean(ok)) if ok else float("nan"), "100"],
         ["energy residual max (of the largest term or peak kinetic energy)",
          float(np.max(resid)) if resid else float("nan"), "small"],

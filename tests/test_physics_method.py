@@ -66,8 +66,10 @@ def test_physics_check_through_the_touchdown(jump):
         assert cop.worst <= 1.5 * cop.limit, rep.summary()
 
 
-@pytest.mark.xfail(reason="the landing does not yet stand up balanced on every jump; a fall "
-                          "slides the feet past the friction cone", strict=False)
+@pytest.mark.xfail(reason="not every frame of every jump passes yet: 95 % of the benchmark's "
+                          "200 jumps pass as a whole; the frame whose differences straddle "
+                          "the takeoff can read the CoP a few mm past the 5 cm allowance",
+                   strict=False)
 def test_physics_check_whole_jump(jump):
     rep = jl.check_physics(jump.motion, mu=DEFAULT_FRICTION)
     assert rep.ok, rep.summary()
@@ -164,6 +166,43 @@ def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):
     jump = ep.plan_physics(rig, (0.028, 0.0), n_samples=32)
     assert jump.t_air > 2.0 * ea.MIN_AIR, jump.t_air
     assert jump.landing_error < 0.05, jump.landing_error
+
+
+def test_the_recovery_step_swings_one_leg_forward_and_stays_in_a_stride(rig):
+    times = np.arange(0.0, 2.0, 0.005)
+    t_td, hip = 1.0, 0.6
+    out = ep._step_offsets(rig, times, t_td, hip)
+    names = rig.dof_names
+    assert out.shape == (times.size, rig.n_dof)
+    assert not out[times < t_td + ep.STEP_DELAY - 1e-9].any()    # nothing before the step
+    end = times >= t_td + ep.STEP_DELAY + ep.STEP_TIME
+    np.testing.assert_allclose(out[end, names.index("hip_r.flex")], hip)
+    np.testing.assert_allclose(out[end, names.index("hip_l.flex")], -ep.STEP_STANCE * hip)
+    knee = out[:, names.index("knee_r.flex")]
+    assert knee.max() == pytest.approx(ep.STEP_LIFT, rel=1e-3)
+    np.testing.assert_allclose(knee[end], 0.0, atol=1e-12)       # the foot down again
+    others = np.delete(out, [names.index(n) for n in ("hip_r.flex", "hip_l.flex",
+                                                      "knee_r.flex")], axis=1)
+    assert not others.any()
+
+
+def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
+    # a target 0.4 m ahead: the body lands with its capture point about 0.4 m beyond the
+    # feet's centroid, past the toes. No absorbing crouch ends over the feet, so the landing
+    # tries the steps, and takes one: the feet end apart in a stride. (Whether the step then
+    # stands is the benchmark's measure: of its first 40 targets, 29 end balanced with the
+    # steps and 24 without.)
+    target = (0.4, 0.0)
+    jump = jl.plan_jump(rig, target, method="physics")
+    assert jump.landed.step > 0, jump.landed
+    assert jump.landed.candidates == len(ep.LANDING_CANDIDATES) + len(ep.STEP_CANDIDATES)
+    feet = jump.motion.contact_points[-1][:, 0]
+    assert np.ptp(feet) > 0.5, feet          # heel of the back foot to toe of the front
+    monkeypatch.setattr(ep, "STEP_CANDIDATES", ())
+    still = jl.plan_jump(rig, target, method="physics")
+    assert still.landed.step == 0 and still.landed.candidates == len(ep.LANDING_CANDIDATES)
+    np.testing.assert_allclose(still.landing, jump.landing, atol=1e-9)   # same touchdown
+    assert not still.balanced, "without a step this landing should not stand"
 
 
 @pytest.mark.parametrize("kwargs, match", [

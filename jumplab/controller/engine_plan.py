@@ -40,11 +40,14 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    flexion.
 5. **Landing**: from the simulated touchdown state, a batch of absorbing crouches (depth,
    lean, duration) is simulated and the one that ends standing balanced and stillest is kept.
-   Then the landing runs with feedback (:func:`_landing_feedback`, a receding horizon): every
-   :data:`FEEDBACK_CHUNK` s the engine predicts, from the body's state, the crouch with
-   set-point offsets of the ankles, knees, hips and spine moved either way, and the one whose
-   capture point ends deepest inside the feet (still, upright, not fallen) is kept for the
-   next chunk. The kept controls are replayed in the official run.
+   When none ends over the feet (the CoM's capture point lies beyond the toes or behind the
+   heels), recovery steps forward are simulated too (:func:`_step_offsets`), and the body
+   may end standing in a stride. Then the landing runs with feedback
+   (:func:`_landing_feedback`, a receding horizon): every :data:`FEEDBACK_CHUNK` s the engine
+   predicts, from the body's state, the crouch with set-point offsets of the ankles, knees,
+   hips and spine moved either way, and the one whose capture point ends deepest inside the
+   feet (still, upright, not fallen) is kept for the next chunk. The kept controls are
+   replayed in the official run.
 
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
@@ -96,6 +99,20 @@ SETTLE_TIME = 1.5
 #: Landing candidates: absorbing crouch depth (m), extra trunk lean (rad), duration (s).
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))
+#: Landing candidates with a recovery step (:func:`_step_offsets`): crouch depth (m), trunk
+#: lean (rad), absorb time (s) and the step's hip flexion (rad).
+STEP_CANDIDATES = tuple((d, lean, 0.15, a) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
+                        for a in (0.4, 0.7))
+#: The recovery step: delay after the touchdown, duration of the swing (s), knee lift at
+#: mid-swing (rad) and the share of the step's hip flexion the stance hip extends.
+STEP_DELAY = 0.03
+STEP_TIME = 0.3
+STEP_LIFT = 0.9
+STEP_STANCE = 0.5
+#: What a step costs in the landing's choice (m of balance margin): a crouch that ends off
+#: balance but standing is often saved by the feedback, so the body steps only when that
+#: is worse by more.
+STEP_COST = 0.5
 #: Angular momentum about the CoM the first aim asks at takeoff, kg m²/s (about +z, the pitch
 #: axis).
 SPIN_START = 0.0
@@ -238,6 +255,9 @@ class EngineLanding:
     offsets : ndarray, shape (4,)
         The set-point offsets of the ankles, knees, hips and spine the feedback ended with,
         rad.
+    step : float
+        Hip flexion of the recovery step the landing took (rad; 0: none, negative: back),
+        see :func:`_step_offsets`.
     """
 
     depth: float
@@ -249,6 +269,7 @@ class EngineLanding:
     peak_force: float = float("nan")
     feedback_rounds: int = 0
     offsets: np.ndarray = None
+    step: float = 0.0
 
 
 def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g,
@@ -755,29 +776,63 @@ def _swing_time(model, crouch, tw, commands) -> float:
 
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):
-    """Stage 5: simulate the landing candidates from the touchdown state and choose."""
+    """Stage 5: simulate the landing candidates from the touchdown state and choose: the
+    absorbing crouches of :data:`LANDING_CANDIDATES` first, and when none of them ends
+    standing over the feet, the recovery steps of :data:`STEP_CANDIDATES` as well (a body
+    whose capture point lies beyond its toes cannot stop over its feet: it steps)."""
     rig = model.rig
     t_td = float(times[k_td])
-    cands = LANDING_CANDIDATES
-    b = len(cands)
-    angles = np.empty((b, times.shape[0], rig.n_dof))
-    for i, (d, lean, ta) in enumerate(cands):
-        s = ea.commands_schedule(model, times, crouch, tw, aim_r.commands,
-                                 t_takeoff=[_swing_time(model, crouch, tw, aim_r.commands)],
-                                 t_touchdown=[t_td], air=air,
-                                 absorb=et.absorb_pose(model, d, lean), absorb_time=ta)
-        angles[i] = s.angles[0]
-    ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
-    run = runner.run(state_td, ctrl)
-    fell, margin, _, speed, _ = _landing_outcome(runner, model, run)
+    t_sw = [_swing_time(model, crouch, tw, aim_r.commands)]
+
+    def simulate(cands):
+        angles = np.empty((len(cands), times.shape[0], rig.n_dof))
+        for i, (d, lean, ta, step) in enumerate(cands):
+            s = ea.commands_schedule(model, times, crouch, tw, aim_r.commands, t_takeoff=t_sw,
+                                     t_touchdown=[t_td], air=air,
+                                     absorb=et.absorb_pose(model, d, lean), absorb_time=ta)
+            angles[i] = s.angles[0]
+            if step:
+                angles[i] += _step_offsets(rig, times, t_td, step)
+        angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
+        ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
+        fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))
+        return angles, fell, margin, speed
+
+    cands = tuple(c + (0.0,) for c in LANDING_CANDIDATES)
+    angles, fell, margin, speed = simulate(cands)
     ok = ~fell & (margin > 0)
-    score = np.where(ok, -margin + 0.2 * speed, np.inf)
+    if not ok.any() and STEP_CANDIDATES:
+        more = simulate(STEP_CANDIDATES)
+        cands = cands + STEP_CANDIDATES
+        angles, fell, margin, speed = (np.concatenate([a, b]) for a, b in
+                                       zip((angles, fell, margin, speed), more, strict=True))
+        ok = ~fell & (margin > 0)
+    cost = -margin + 0.2 * speed + STEP_COST * np.array([c[3] != 0 for c in cands])
+    score = np.where(ok, cost, np.inf)
     if not np.isfinite(score).any():
-        score = np.where(~fell, -margin + 0.2 * speed, 1e6 - margin)
+        score = np.where(~fell, cost, 1e6 - margin)
     i = int(np.argmin(score))
-    d, lean, ta = cands[i]
+    d, lean, ta, step = cands[i]
     return angles[i], EngineLanding(float(d), float(lean), float(ta), bool(ok[i]),
-                                    bool(fell[i]), b)
+                                    bool(fell[i]), len(cands), step=float(step))
+
+
+def _step_offsets(rig, times, t_td: float, hip: float) -> np.ndarray:
+    """Set-point offsets (n, n_dof) of a recovery step after the touchdown at ``t_td``: from
+    :data:`STEP_DELAY` on, over :data:`STEP_TIME`, the right hip flexes by ``hip`` (rad; a
+    step back for ``hip`` < 0) while
+    the knee lifts the foot (:data:`STEP_LIFT` at mid-swing) and the left hip extends by
+    :data:`STEP_STANCE` of ``hip``; the offsets stay, so the body stands up in a stride with
+    the capture point between the feet."""
+    tau = (np.asarray(times, float) - t_td - STEP_DELAY) / STEP_TIME
+    out = np.zeros((tau.shape[0], rig.n_dof))
+    w = et.smoothstep(tau)
+    lift = np.where((tau > 0) & (tau < 1), np.sin(np.pi * np.clip(tau, 0, 1)), 0.0)
+    names = rig.dof_names
+    out[:, names.index("hip_r.flex")] = hip * w
+    out[:, names.index("knee_r.flex")] = STEP_LIFT * lift
+    out[:, names.index("hip_l.flex")] = -STEP_STANCE * hip * w
+    return out
 
 
 def _landing_outcome(runner, model, run):

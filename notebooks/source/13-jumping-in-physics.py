@@ -400,6 +400,13 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # (two depths of the pelvis set point, three trunk leans, two durations) and keeps the one
 # that ends standing and stillest, balanced if any does. Then the legs stand up again.
 #
+# A body whose capture point lies beyond its toes cannot stop over its feet, whatever it
+# does with them. People step. When no crouch ends over the feet, the planner simulates
+# four recovery steps too (`ep.STEP_CANDIDATES`: the right hip flexed 0.4 or 0.7 rad while
+# the knee lifts the foot, the left hip extending half as much) and takes one if it does
+# better by more than `ep.STEP_COST` of balance margin; the body then stands up in a stride
+# (`jump.landed.step`, the step's hip flexion, 0 for none).
+#
 # That choice is made once, at touchdown, and a body that lands a few centimetres off keeps
 # rolling. So the landing then runs with feedback through the engine's own prediction (a
 # receding horizon): every 0.1 s for 0.8 s it simulates, from where the body is, the chosen
@@ -410,9 +417,11 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # `jump.landed.offsets`). The controls it kept are replayed in the jump's own run.
 
 # %%
-rows = ["| target | crouch depth (set point) | lean | duration | feedback rounds | offsets at the "
-        "end (ankle, knee, hip, spine) | fell | balanced at the end | "
-        "CoM beyond the feet at the end |", "|---|---|---|---|---|---|---|---|---|"]
+rows = ["| target | crouch depth (set point) | lean | duration | step | feedback rounds | "
+        "offsets at the end (ankle, knee, hip, spine) | fell | balanced at the end | "
+        "CoM beyond the feet at the end | Newton-Euler, whole jump |",
+        "|---|---|---|---|---|---|---|---|---|---|---|"]
+whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}
 for x in targets:
     j = jumps[x]
     s = j.options["simulation"]
@@ -422,8 +431,10 @@ for x in targets:
     beyond = max(c - feet.max(), feet.min() - c, 0.0)
     offsets = ", ".join(f"{o:+.2f}" for o in j.landed.offsets)
     rows.append(f"| {x:.2f} m | {j.landed.depth:.2f} m | {j.landed.lean:+.1f} rad | "
-                f"{j.landed.absorb_time:.2f} s | {j.landed.feedback_rounds} | {offsets} rad | "
-                f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm |")
+                f"{j.landed.absorb_time:.2f} s | {j.landed.step:.1f} rad | "
+                f"{j.landed.feedback_rounds} | {offsets} rad | "
+                f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm | "
+                f"{'passes' if whole[x].ok else 'fails ' + ', '.join(whole[x].failed)} |")
 display(Markdown("\n".join(rows)))
 assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (
     "the feedback looks again every 0.1 s for 0.8 s after touchdown")
@@ -1016,7 +1027,7 @@ plt.show()
 #
 # - The physics method's jump is an engine run: springs, PD actuators, gravity and the
 #   ground are its only forces, and it passes the Newton-Euler check up to the touchdown
-#   (checked on one jump above).
+#   (checked on one jump above; section 2's table says which whole jumps pass).
 #   The seed's stages stay visible, as a state machine that cannot skip a stage.
 # - It aims with the engine in the loop: fits over batches of short runs for the takeoff,
 #   then whole flights, a speed secant and an in-air correction of the legs. The landing as
@@ -1024,6 +1035,9 @@ plt.show()
 # - It lands within a centimetre of the target in the engine on some targets (section 6 says
 #   which), where the seed's plans, simulated, miss by decimetres and fall. Where it misses,
 #   and how its landings end, sections 2 and 6 say what it does today: measured, not promised.
+# - A landing whose capture point lies beyond the toes cannot stop over the feet: when no
+#   absorbing crouch ends balanced, the planner tries recovery steps, and the body may stand
+#   up in a stride (section 2).
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

@@ -246,6 +246,8 @@ def test_3d_jump_is_the_engines_and_lands_facing_the_target(jump3):
     v = jump3.takeoff_velocity
     assert abs(v[0] + v[2]) < 1e-6 * np.linalg.norm(v), v
     assert v[0] > 0 and v[1] > 0
+    # a 3D landing does not step (one leg would have to balance sideways too)
+    assert jump3.landed.step == 0 and jump3.landed.candidates == len(ep.LANDING_CANDIDATES)
     # the ledger closes and the flight is the engine's under Newton-Euler
     assert sim.energy.relative_residual < 0.05, sim.energy.relative_residual
     stop = int(round(jump3.t_touchdown * jump3.motion.fps)) + 3

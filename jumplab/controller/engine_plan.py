@@ -41,8 +41,8 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
 5. **Landing**: from the simulated touchdown state, a batch of absorbing crouches (depth,
    lean, duration) is simulated and the one that ends standing balanced and stillest is kept.
    When none ends over the feet (the CoM's capture point lies beyond the toes or behind the
-   heels), recovery steps forward are simulated too (:func:`_step_offsets`), and the body
-   may end standing in a stride. Then the landing runs with feedback
+   heels), recovery steps forward are simulated too (:func:`_step_offsets`, 2D), and the
+   body may end standing in a stride. Then the landing runs with feedback
    (:func:`_landing_feedback`, a receding horizon): every :data:`FEEDBACK_CHUNK` s the engine
    predicts, from the body's state, the crouch with set-point offsets of the ankles, knees,
    hips and spine moved either way, and the one whose capture point ends deepest inside the
@@ -100,7 +100,10 @@ SETTLE_TIME = 1.5
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))
 #: Landing candidates with a recovery step (:func:`_step_offsets`): crouch depth (m), trunk
-#: lean (rad), absorb time (s) and the step's hip flexion (rad).
+#: lean (rad), absorb time (s) and the step's hip flexion (rad). 2D only: a 3D body standing
+#: on one leg must also balance sideways, which the step does not plan (on 200 3D targets
+#: with steps, 40 % stepped and 7.5 % of those ended balanced; 30.5 % of all, against
+#: 39.5 % without).
 STEP_CANDIDATES = tuple((d, lean, 0.15, a) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
                         for a in (0.4, 0.7))
 #: The recovery step: delay after the touchdown, duration of the swing (s), knee lift at
@@ -801,7 +804,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     cands = tuple(c + (0.0,) for c in LANDING_CANDIDATES)
     angles, fell, margin, speed = simulate(cands)
     ok = ~fell & (margin > 0)
-    if not ok.any() and STEP_CANDIDATES:
+    if not ok.any() and STEP_CANDIDATES and rig.dim == 2:
         more = simulate(STEP_CANDIDATES)
         cands = cands + STEP_CANDIDATES
         angles, fell, margin, speed = (np.concatenate([a, b]) for a, b in

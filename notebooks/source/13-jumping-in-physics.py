@@ -401,8 +401,8 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # that ends standing and stillest, balanced if any does. Then the legs stand up again.
 #
 # A body whose capture point lies beyond its toes cannot stop over its feet, whatever it
-# does with them. People step. When no crouch ends over the feet, the planner simulates
-# four recovery steps too (`ep.STEP_CANDIDATES`: the right hip flexed 0.4 or 0.7 rad while
+# does with them. People step. When no crouch ends over the feet, the planner (in 2D)
+# simulates four recovery steps too (`ep.STEP_CANDIDATES`: the right hip flexed 0.4 or 0.7 rad while
 # the knee lifts the foot, the left hip extending half as much) and takes one if it does
 # better by more than `ep.STEP_COST` of balance margin; the body then stands up in a stride
 # (`jump.landed.step`, the step's hip flexion, 0 for none).
@@ -1036,8 +1036,9 @@ plt.show()
 #   which), where the seed's plans, simulated, miss by decimetres and fall. Where it misses,
 #   and how its landings end, sections 2 and 6 say what it does today: measured, not promised.
 # - A landing whose capture point lies beyond the toes cannot stop over the feet: when no
-#   absorbing crouch ends balanced, the planner tries recovery steps, and the body may stand
-#   up in a stride (section 2).
+#   absorbing crouch ends balanced, the 2D planner tries recovery steps, and the body may
+#   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
+#   which the step does not plan, so the 3D landing does not step.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

@@ -136,7 +136,7 @@ assert np.all(np.diff(order) >= 0), "the frames' stages must follow the seed's o
 assert len(m.stage_spans()) == 4, "each of the four frame stages must be one run of frames"
 
 # %%
-from jumplab.viz import draw_ghosts, make_scene
+from jumplab.viz import draw_character, draw_ghosts, make_scene
 from jumplab.viz.gizmos import draw_target
 from jumplab.viz.view import draw_ground, world_box
 
@@ -999,12 +999,18 @@ except jl.JumpLabError as err:
 # %%
 fig = plt.figure(figsize=(10, 4.2))
 ax3 = fig.add_subplot(1, 2, 1, projection="3d")
-scene3 = make_scene(3, "mpl", ax=ax3)
+scene3 = make_scene(3, "mpl", ax=ax3, elev=12, azim=45)      # from the side of the jump
 draw_ground(scene3, world_box(jump3.motion, np.reshape(jump3.target, (1, -1))))
 draw_target(scene3, jump3.target)
-draw_ghosts(scene3, jump3.motion, every=10)
+m3 = jump3.motion
+keys = np.searchsorted(m3.times, [0.0, jump3.t_windup, jump3.t_takeoff,
+                                  jump3.t_takeoff + 0.5 * jump3.t_air, jump3.t_touchdown,
+                                  jump3.t_touchdown + 0.25, m3.times[-1] - 1e-9])
+for alpha, f in zip(np.linspace(0.25, 0.9, keys.size), keys, strict=True):
+    draw_character(scene3, m3, int(f), colour=STAGE_COLOURS[m3.stages[f]], alpha=float(alpha),
+                   joints=False)
 scene3.fit()
-ax3.set_title("the 3D physics jump, every 10th frame", fontsize=9)
+ax3.set_title("start, crouch, takeoff, mid-flight, touchdown, +0.25 s, end", fontsize=9)
 ax_top = fig.add_subplot(1, 2, 2)
 ax_top.plot(jump3.motion.com[:, 0], -jump3.motion.com[:, 2], color="k", label="CoM")
 ax_top.plot(*jump3.target[[0]], -jump3.target[2], "r+", ms=12, label="target")

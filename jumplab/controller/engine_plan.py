@@ -821,12 +821,22 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
 
 
 def _step_offsets(rig, times, t_td: float, hip: float) -> np.ndarray:
-    """Set-point offsets (n, n_dof) of a recovery step after the touchdown at ``t_td``: from
-    :data:`STEP_DELAY` on, over :data:`STEP_TIME`, the right hip flexes by ``hip`` (rad; a
-    step back for ``hip`` < 0) while
-    the knee lifts the foot (:data:`STEP_LIFT` at mid-swing) and the left hip extends by
-    :data:`STEP_STANCE` of ``hip``; the offsets stay, so the body stands up in a stride with
-    the capture point between the feet."""
+    """Set-point offsets (n, n_dof) of a recovery step after the touchdown at ``t_td`` (s),
+    at step times ``times`` (n,): from :data:`STEP_DELAY` on, over :data:`STEP_TIME`, the
+    right hip flexes by ``hip`` (rad; a step back for ``hip`` < 0) with the weight
+    w = 3u² - 2u³ of the swing's share u, the right knee lifts the foot by
+    :data:`STEP_LIFT` sin(π u), and the left hip extends by :data:`STEP_STANCE` ``hip`` w.
+    The offsets stay after the swing, so the body stands up in a stride.
+
+    >>> import jumplab as jl
+    >>> rig = jl.humanoid_2d()
+    >>> out = _step_offsets(rig, np.array([0.0, 1.03 + 0.15, 2.0]), 1.0, 0.6)
+    >>> names = rig.dof_names
+    >>> [round(float(v), 3) for v in out[:, names.index("hip_r.flex")]]
+    [0.0, 0.3, 0.6]
+    >>> [round(float(v), 3) for v in out[:, names.index("knee_r.flex")]]
+    [0.0, 0.9, 0.0]
+    """
     tau = (np.asarray(times, float) - t_td - STEP_DELAY) / STEP_TIME
     out = np.zeros((tau.shape[0], rig.n_dof))
     w = et.smoothstep(tau)

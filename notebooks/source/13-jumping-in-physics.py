@@ -402,10 +402,11 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 #
 # A body whose capture point lies beyond its toes cannot stop over its feet, whatever it
 # does with them. People step. When no crouch ends over the feet, the planner (in 2D)
-# simulates four recovery steps too (`ep.STEP_CANDIDATES`: the right hip flexed 0.4 or 0.7 rad while
-# the knee lifts the foot, the left hip extending half as much) and takes one if it does
-# better by more than `ep.STEP_COST` of balance margin; the body then stands up in a stride
-# (`jump.landed.step`, the step's hip flexion, 0 for none).
+# simulates eight recovery steps too (`ep.STEP_CANDIDATES`: two step lengths, the right hip
+# flexed 0.4 or 0.7 rad while the knee lifts the foot and the left hip extends half as much,
+# each from four of the crouches) and takes one if it does better by more than
+# `ep.STEP_COST` of balance margin; the body then stands up in a stride (`jump.landed.step`,
+# the step's hip flexion, 0 for none).
 #
 # That choice is made once, at touchdown, and a body that lands a few centimetres off keeps
 # rolling. So the landing then runs with feedback through the engine's own prediction (a

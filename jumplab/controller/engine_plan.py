@@ -91,6 +91,9 @@ GROUND_TOLERANCE = 1e-3
 LANDING_TOLERANCE = 0.01
 #: Aim corrections on the simulated landing at most.
 CORRECTIONS = 3
+#: Share of a correction kept when it gives no takeoff or no flight (the aim point and the
+#: spin go back toward the best flight's by the rest): the correction had overshot.
+BACKTRACK = 0.5
 #: Time simulated after the touchdown, s (absorb, stand up and settle). At 1.0 s, 31 % of the
 #: benchmark's 200 jumps were neither balanced nor fallen (up, with the CoM outside the feet:
 #: still moving); at 1.5 s, 13.5 % (56.5 % balanced, 30 % fallen, 50.5 % balanced with the CoM
@@ -650,6 +653,7 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
     u = np.asarray(u0, float)
     shift = np.zeros(model.dim)
     aim_path = path
+    best_aim = (shift.copy(), spin)          # the aim point's shift and the spin of the best
     for _ in range(CORRECTIONS + 1):
         def path_v(c0, p=aim_path):
             return np.asarray(p.velocity_from(p.takeoff_com if c0 is None else c0))[:2]
@@ -658,30 +662,38 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
             runner, model, state0, times, crouch, tw, u, path_v, spin, seen, memo)
         runs += r
         rounds += k
-        if u_new is None:
-            break
-        u = u_new
-        shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
-                      trace=trace, phase="takeoff aim")[0]
-        runs += 1
+        shot = None
+        if u_new is not None:
+            u = u_new
+            shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
+                          trace=trace, phase="takeoff aim")[0]
+            runs += 1
         if shot is None:
-            break
-        score = _score(shot)
-        if score < best_score:
-            residual = float(np.linalg.norm(shot.takeoff_velocity[:2]
-                                            - path_v(shot.takeoff_com)))
-            best, best_score = dataclasses.replace(shot, spin=l_pred, residual=residual), score
-        if shot.error < LANDING_TOLERANCE and abs(shot.pitch - PITCH_WANT) < PITCH_TOLERANCE:
-            break
-        miss = shot.landing - tgt
-        miss[1] = 0.0
-        shift = shift - miss
+            if best is None:
+                break
+            # no takeoff, or no flight: the correction overshot; go back halfway toward the
+            # aim of the best shot
+            shift = best_aim[0] + BACKTRACK * (shift - best_aim[0])
+            spin = best_aim[1] + BACKTRACK * (spin - best_aim[1])
+        else:
+            score = _score(shot)
+            if score < best_score:
+                residual = float(np.linalg.norm(shot.takeoff_velocity[:2]
+                                                - path_v(shot.takeoff_com)))
+                best = dataclasses.replace(shot, spin=l_pred, residual=residual)
+                best_score, best_aim = score, (shift.copy(), spin)
+            if shot.error < LANDING_TOLERANCE and \
+                    abs(shot.pitch - PITCH_WANT) < PITCH_TOLERANCE:
+                break
+            miss = shot.landing - tgt
+            miss[1] = 0.0
+            shift = shift - miss
+            t_fly = float(runner.dt * shot.k_td - shot.takeoff_time)
+            # the spin the flight needed, from the spin it had (not the one asked for)
+            spin = float(np.clip(l_pred - (shot.pitch - PITCH_WANT) * inertia
+                                 / max(t_fly, 0.1), *SPIN_RANGE))
         aim_path = estimate_path(path.takeoff_com, tgt + shift, path.com_offset,
                                  t_air=path.t_air, t_windup=tw, g=g)
-        t_fly = float(runner.dt * shot.k_td - shot.takeoff_time)
-        # the spin the flight needed, from the spin it had (not the one asked for)
-        spin = float(np.clip(l_pred - (shot.pitch - PITCH_WANT) * inertia / max(t_fly, 0.1),
-                             *SPIN_RANGE))
     if best is not None and best.error >= LANDING_TOLERANCE:
         best, r = _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air,
                                 trace)

@@ -418,8 +418,11 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
     w('  <size memory="8M"/>')
     w('  <worldbody>')
     sol = f'solref="{opt.contact_timeconst!r} 1"'
+    # one friction for every geom that can meet the floor: the engine takes the larger of two
+    # geoms' coefficients, and its default (a geom without the attribute) is 1
+    fric = f'friction="{opt.friction!r} 0.005 0.0001"'
     w(f'    <geom name="floor" type="plane" size="0 0 1" contype="1" conaffinity="1" '
-      f'friction="{opt.friction!r} 0.005 0.0001" {sol}/>')
+      f'{fric} {sol}/>')
     actuators: list[tuple[str, str, str]] = []
     hinge_names: list[str] = []
     segment_geoms: list[str] = []
@@ -502,17 +505,15 @@ def _layout(rig: Rig, opt: EngineOptions) -> _Layout:
             if opt.body_contact and j.name not in contact_geoms_by_body \
                     and j.name not in limb_bodies:
                 limb_bodies.append(j.name)
-            # a fallen body's limbs slide on the floor with the feet's friction (the engine
-            # takes the larger of two geoms' coefficients, and its default is 1)
+            # a fallen body's limbs slide on the floor with the feet's friction
             w(f'{ind}<geom name={quoteattr(gname)} type="capsule" size="0.02" '
-              f'fromto="0 0 0 {_f(end)}" {kind} {sol} '
-              f'friction="{opt.friction!r} 0.005 0.0001" rgba="0.6 0.6 0.7 1"/>')
+              f'fromto="0 0 0 {_f(end)}" {kind} {sol} {fric} rgba="0.6 0.6 0.7 1"/>')
             first = first or gname
         segment_geoms.append(first)
         for gname, centre, sname in contact_geoms_by_body.get(j.name, []):
             w(f'{ind}<geom name={quoteattr(gname)} type="sphere" '
               f'size="{opt.contact_radius!r}" pos="{_f(centre)}" contype="2" conaffinity="1" '
-              f'friction="{opt.friction!r} 0.005 0.0001" {sol} rgba="0.9 0.3 0.2 1"/>')
+              f'{fric} {sol} rgba="0.9 0.3 0.2 1"/>')
             w(f'{ind}<site name={quoteattr(sname)} pos="{_f(centre)}" size="0.004"/>')
         for c in children[i]:
             emit(c, ind)

@@ -7,9 +7,10 @@ import pytest
 from numpy.testing import assert_allclose
 
 import jumplab as jl
+from jumplab.errors import JumpLabError
 from jumplab.motion import Motion
 from jumplab.physics import momentum as mm
-from jumplab.physics.check import CHECKS, PhysicsReport, check_physics
+from jumplab.physics.check import CHECKS, DEFAULT_FORCE_TOL, PhysicsReport, check_physics
 from jumplab.skeleton import Joint, Rig
 from jumplab.stages import Stage
 
@@ -132,7 +133,7 @@ def test_accelerating_sideways_moves_the_cop_behind_the_com(rig):
     if rig.dim == 3:
         a[2] = -0.8
     root = rig.root.offset + 0.5 * t[:, None] ** 2 * a
-    report = check_physics(standing(rig, root=root), mu=0.2)
+    report = check_physics(standing(rig, root=root), mu=0.2, force_tol=0.0)
     ground = report.ground_height[0]
     lever = report.com[:, 1] - ground
     # no angular momentum: p = c - (c_y - h) a / g along each ground axis
@@ -142,9 +143,10 @@ def test_accelerating_sideways_moves_the_cop_behind_the_com(rig):
         assert_allclose(report.free_moment, 0.0, atol=1e-6)
     assert_allclose(report.friction_ratio, np.linalg.norm(a) / 9.81, atol=1e-9)
     assert report.checks["friction_within_cone"]
-    tight = check_physics(standing(rig, root=root), mu=0.1)
+    tight = check_physics(standing(rig, root=root), mu=0.1, force_tol=0.0)
     assert not tight.checks["friction_within_cone"]
     assert tight.results["friction_within_cone"].worst == pytest.approx(np.linalg.norm(a) / 9.81)
+    assert_allclose(tight.friction_least, tight.friction_ratio, atol=1e-12)
 
 
 def test_friction_has_the_tolerance_of_the_frames(rig):
@@ -155,11 +157,47 @@ def test_friction_has_the_tolerance_of_the_frames(rig):
     a[0] = 2.0
     root = rig.root.offset + 0.5 * t[:, None] ** 2 * a
     ratio = 2.0 / 9.81
-    assert check_physics(standing(rig, root=root), mu=ratio / 1.04).checks[
+    assert check_physics(standing(rig, root=root), mu=ratio / 1.04, force_tol=0.0).checks[
         "friction_within_cone"]
-    tight = check_physics(standing(rig, root=root), mu=ratio / 1.06)
+    tight = check_physics(standing(rig, root=root), mu=ratio / 1.06, force_tol=0.0)
     assert not tight.checks["friction_within_cone"]
     assert tight.results["friction_within_cone"].limit == pytest.approx(1.05 * ratio / 1.06)
+
+
+def test_a_light_load_is_judged_within_the_frames_force_resolution(rig):
+    # a body sinking at 0.9 g while it slides: a load of 0.1 body weights, where the frames'
+    # force is known to DEFAULT_FORCE_TOL body weights (the engine's own force differs from
+    # theirs by up to 0.009 there); the least ratio of a force that close is judged
+    n = 30
+    t = np.arange(n) / FPS
+    a = np.zeros(rig.dim)
+    a[0], a[1] = -0.087 * 9.81, -0.9 * 9.81
+    root = rig.root.offset + 0.5 * t[:, None] ** 2 * a
+    rep = check_physics(standing(rig, root=root), mu=0.8)
+    assert rep.loaded[1:-1].all()
+    assert_allclose(rep.friction_ratio[rep.loaded], 0.87, rtol=1e-6)
+    delta = DEFAULT_FORCE_TOL
+    assert_allclose(rep.friction_least[rep.loaded], (0.087 - delta) / (0.1 + delta),
+                    rtol=1e-6)
+    assert rep.checks["friction_within_cone"]
+    exact = check_physics(standing(rig, root=root), mu=0.8, force_tol=0.0)
+    assert not exact.checks["friction_within_cone"]
+    # the same ratio under a body weight: the resolution moves it by 2 %, and it fails
+    b = a.copy()
+    b[0], b[1] = -0.87 * 9.81, 0.0
+    heavy = check_physics(standing(rig, root=rig.root.offset + 0.5 * t[:, None] ** 2 * b),
+                          mu=0.8)
+    assert not heavy.checks["friction_within_cone"]
+    # the CoP's reach: a force error of delta moves p by (|h - c_y| + |p - c|) delta / F_y
+    k = int(np.flatnonzero(rep.loaded)[3])
+    lever = rep.com[k, 1] - rep.ground_height[k]
+    axes = [abs(rep.cop[k, 0] - rep.com[k, 0])]
+    if rig.dim == 3:
+        axes.append(abs(rep.cop[k, 2] - rep.com[k, 2]))
+    want = np.linalg.norm([lever + d for d in axes]) * delta / 0.1
+    assert rep.cop_reach[k] == pytest.approx(want, rel=1e-6)
+    with pytest.raises(JumpLabError, match="force_tol"):
+        check_physics(standing(rig), force_tol=-0.1)
 
 
 def test_a_yaw_spin_up_needs_a_free_moment():

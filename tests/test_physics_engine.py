@@ -341,6 +341,28 @@ def test_simulated_flight_passes_the_physics_check():
     assert rep.checks["vertical_force_nonnegative"]
 
 
+def test_the_engines_force_is_the_frames_force_to_the_checks_resolution():
+    # the engine's contact force, averaged over each frame's stencil with the weights of the
+    # second difference, against the frames' M (c'' - g): what DEFAULT_FORCE_TOL stands for
+    from jumplab.physics.check import DEFAULT_FORCE_TOL
+
+    sim = simulate(JUMP2, control="track")
+    m = sim.motion
+    rep = jl.check_physics(m)
+    per = int(round(1.0 / (m.fps * sim.timestep)))
+    assert sim.step_grf.shape[0] == (m.n_frames - 1) * per + 1
+    hat = np.r_[np.arange(1, per + 1), np.arange(per - 1, 0, -1)] / per ** 2
+    inner = np.arange(1, m.n_frames - 1)
+    stencils = sim.step_grf[(inner - 1)[:, None] * per + 1 + np.arange(2 * per - 1)]
+    engine = np.einsum("s,ksd->kd", hat, stencils)
+    gap = np.linalg.norm(engine - rep.force[inner], axis=-1) / rep.weight
+    light = rep.loaded[inner] & (rep.force[inner, 1] < 0.5 * rep.weight)
+    assert light.any()
+    assert np.median(gap) < 1e-3
+    assert gap[light].max() < DEFAULT_FORCE_TOL, gap[light].max()
+    assert gap.max() < 5 * DEFAULT_FORCE_TOL, gap.max()
+
+
 def _lowest_outside_the_feet(motion) -> float:
     feet = motion.rig.feet
     return float(min(motion.positions[:, ~feet, 1].min(), motion.tips[:, ~feet, 1].min()))
@@ -357,7 +379,7 @@ def test_a_fallen_body_lies_on_the_floor_and_still_passes_the_check():
     # (when they kept the engine's default of 1, one frame read 1.00 against the 0.84 limit)
     rep = jl.check_physics(sim.motion)
     assert rep.ok, rep.summary()
-    assert rep.results["friction_within_cone"].worst <= mjcf.DEFAULT_FRICTION + 1e-3
+    assert np.nanmax(rep.friction_ratio[rep.loaded]) <= mjcf.DEFAULT_FRICTION + 1e-3
     # the reported ground force counts the limbs' contacts: it is M (c'' - g) of the frames
     gap = np.abs(sim.grf - rep.force)[rep.loaded] / rep.weight
     assert np.median(gap) < 0.01 and np.percentile(gap, 90) < 0.1

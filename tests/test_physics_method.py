@@ -49,30 +49,25 @@ def _frames(motion, stop):
 
 
 def test_physics_check_through_the_touchdown(jump):
-    # windup, push and flight are the engine's under Newton-Euler, frame by frame. One frame
-    # may be let off, and only a little: the last loaded frame before the flight, whose central
-    # differences straddle the takeoff (the force they read averages the push's end and the
-    # flight, so the CoP they put under it can be off by centimetres: 5.1 cm against the
-    # 5 cm limit was measured on a jump whose heels bounced as it left the ground)
+    # windup, push and flight are the engine's under Newton-Euler, frame by frame: every
+    # frame passes, the last loaded one before the flight too (its force is light and its
+    # central differences straddle the takeoff; the check judges it within the frames' force
+    # resolution, check.DEFAULT_FORCE_TOL)
     stop = int(round(jump.t_touchdown * jump.motion.fps)) + 3
     rep = jl.check_physics(_frames(jump.motion, stop), mu=DEFAULT_FRICTION)
-    others = [k for k in rep.failed if k != "cop_inside_support"]
-    assert not others, rep.summary()
-    cop = rep.results["cop_inside_support"]
-    if not cop.ok:
-        k_off = int(np.flatnonzero(rep.on_ground[:-1] & ~rep.on_ground[1:])[0])
-        bad = np.flatnonzero(rep.loaded & (-rep.cop_margin > cop.limit))
-        assert set(bad.tolist()) <= {k_off}, rep.summary()
-        assert cop.worst <= 1.5 * cop.limit, rep.summary()
+    assert rep.ok, rep.summary()
 
 
-@pytest.mark.xfail(reason="not every frame of every jump passes yet: 95 % of the benchmark's "
-                          "200 jumps pass as a whole; the frame whose differences straddle "
-                          "the takeoff can read the CoP a few mm past the 5 cm allowance",
-                   strict=False)
 def test_physics_check_whole_jump(jump):
+    # the landing too (all 200 of the benchmark's 2D jumps pass as a whole)
     rep = jl.check_physics(jump.motion, mu=DEFAULT_FRICTION)
     assert rep.ok, rep.summary()
+    # and not only by the force resolution's grace: judged as the frames read, the frames
+    # that fail are light (a foot leaving the ground, a bounce)
+    exact = jl.check_physics(jump.motion, mu=DEFAULT_FRICTION, force_tol=0.0)
+    for name in exact.failed:
+        assert name in ("friction_within_cone", "cop_inside_support"), exact.summary()
+        assert exact.vertical_force_bw[exact.results[name].frame] < 0.5, exact.summary()
 
 
 def test_energy_ledger_and_forces(jump):

@@ -24,13 +24,16 @@ and judges five checks (design notes, section 7):
 ``vertical_force_nonnegative``
     ``F_y ≥ −tol · M g`` on every frame: the ground can push, never pull.
 ``friction_within_cone``
-    ``|F_t| / F_y ≤ (1 + tol) mu`` on the *loaded* frames (on the ground with
-    ``F_y > tol · M g``; the ratio is meaningless as the load vanishes). The ``tol`` share is
-    for the frames' differences, which blur a slide's force over three frames: a body
-    sliding in an engine with ``mu = 0.8`` reads 0.80-0.81 from its frames.
+    ``(|F_t| − δ)⁺ / (F_y + δ) ≤ (1 + tol) mu`` on the *loaded* frames (on the ground with
+    ``F_y > tol · M g``; the ratio is meaningless as the load vanishes), ``δ = force_tol · M g``
+    the resolution of the frames' force (below): the least ratio of a force within ``δ`` of
+    the frames' one. The ``tol`` share is for the frames' differences, which blur a slide's
+    force over three frames: a body sliding in an engine with ``mu = 0.8`` reads 0.80-0.81
+    from its frames.
 ``cop_inside_support``
     The CoP lies inside the support polygon of the feet's ground contacts
-    (:func:`jumplab.balance.balance_margin`, within ``cop_tol`` = 0.05 m), on the loaded
+    (:func:`jumplab.balance.balance_margin`, within ``cop_tol`` = 0.05 m, plus how far a force
+    error of ``δ`` moves it, ``(|h − c_y| + |p − c|) δ / F_y`` per ground axis), on the loaded
     frames. A frame's force is a second difference over it and its two neighbours, the
     average of the ground's push over that time, so its support is the contacts of those three
     frames together: a foot that rocks from heel to toe within a frame has both. A body that
@@ -46,6 +49,18 @@ and judges five checks (design notes, section 7):
     body tipping at that rate has (1.9 kg m²/s for the default rig with ``tol = 0.05``).
 ``com_acceleration_ballistic_in_flight``
     On the same flight frames ``|c'' − g| ≤ tol · g``.
+
+**The frames' force resolution** ``force_tol`` (default :data:`DEFAULT_FORCE_TOL`, of body
+weight). An engine's own ground force, averaged over a frame's stencil with the second
+difference's weights, differs from the frames' ``M (c'' − g)``: on simulated 2D jumps at 60
+frames/s with 1 ms engine steps by 1e-4 body weights in the median, 0.002 in nine frames of
+ten and at most 0.02 (at impacts, where the load is several body weights); on the frames
+loaded below half a body weight by at most 0.009. The engine advances the positions by each
+step's end velocity while the CoM is a nonlinear function of the joint angles, so the two
+differ where the segments turn fast. That error is absolute: at a load of 0.1 body weight
+(a foot leaving the ground, a bounce after a landing) it moves the friction ratio by 0.1-0.2
+and the CoP by decimetres, so the friction and CoP checks take it into account. At a load
+of a body weight it moves them by 1-2 % and 1-2 cm.
 
 Finite differences blur a contact change over the frame whose stencil straddles it; the
 flight checks skip ``boundary = 2`` frames on each side of a change: that one, and one more
@@ -82,7 +97,7 @@ from ..errors import JumpLabError
 from . import momentum as _momentum
 
 __all__ = ["CHECKS", "CheckResult", "PhysicsReport", "check_physics", "DEFAULT_MU", "DEFAULT_TOL",
-           "DEFAULT_COP_TOL", "DEFAULT_BOUNDARY", "BODY_SUPPORT_TOL"]
+           "DEFAULT_COP_TOL", "DEFAULT_BOUNDARY", "DEFAULT_FORCE_TOL", "BODY_SUPPORT_TOL"]
 
 #: Friction coefficient of a shoe sole on a dry floor (rubber on concrete or wood: 0.6-1.0).
 DEFAULT_MU = 0.8
@@ -100,6 +115,10 @@ DEFAULT_COP_TOL = 0.05
 BODY_SUPPORT_TOL = 0.05
 #: Frames skipped on each side of a contact change by the flight checks.
 DEFAULT_BOUNDARY = 2
+#: Resolution of the frames' ground force, of body weight (module notes): how far an engine's
+#: own force, averaged as a frame's differences average it, lies from theirs (at most 0.009
+#: body weights on the frames of simulated jumps loaded below half a body weight).
+DEFAULT_FORCE_TOL = 0.01
 
 #: The checks, in report order.
 CHECKS = (
@@ -112,8 +131,8 @@ CHECKS = (
 
 _UNITS = {
     "vertical_force_nonnegative": "body weights (least F_y)",
-    "friction_within_cone": "|F_t| / F_n (largest)",
-    "cop_inside_support": "m outside the support (largest)",
+    "friction_within_cone": "|F_t| / F_n within force_tol (largest)",
+    "cop_inside_support": "m outside the support beyond the force error's reach (largest)",
     "angular_momentum_constant_in_flight": "kg m^2/s from the flight's median (largest)",
     "com_acceleration_ballistic_in_flight": "m/s^2 from g (largest)",
 }
@@ -182,9 +201,16 @@ class PhysicsReport:
         not loaded.
     friction_ratio : ndarray, shape (n,)
         ``|F_t| / F_y`` (NaN where not loaded).
+    friction_least : ndarray, shape (n,)
+        ``(|F_t| − δ)⁺ / (F_y + δ)``, the least ratio of a force within the resolution
+        ``δ = force_tol · M g`` of the frames' one: what the friction check judges (NaN where
+        not loaded).
     cop_margin : ndarray, shape (n,)
         Signed distance of the CoP inside the support polygon, m (negative outside; NaN
         where not loaded).
+    cop_reach : ndarray, shape (n,)
+        How far a force error of ``δ`` can move the CoP, m: the CoP check holds
+        ``cop_margin + cop_reach ≥ −cop_tol`` (NaN where not loaded).
     support : ndarray, shape (n, 2)
         2D: the support interval ``[x_low, x_high]``; 3D: the polygon's extent along x
         (for plots). NaN on frames off the ground.
@@ -200,7 +226,7 @@ class PhysicsReport:
     momentum_jumps : ndarray, shape (k,) in 2D, (k, 3) in 3D
         ``L[i + 1] − L[i − 2]`` at each contact change ``i``: the nearest frames after and
         before it whose stencils do not straddle it, kg m²/s.
-    mass, weight, g, mu, tol, cop_tol : float
+    mass, weight, g, mu, tol, cop_tol, force_tol : float
         Body mass (kg), weight ``M g`` (N), gravity (m/s²) and the limits used.
     momentum_tol : float
         The angular-momentum tolerance, kg m²/s.
@@ -219,7 +245,9 @@ class PhysicsReport:
     cop: np.ndarray
     free_moment: np.ndarray
     friction_ratio: np.ndarray
+    friction_least: np.ndarray
     cop_margin: np.ndarray
+    cop_reach: np.ndarray
     support: np.ndarray
     ground_height: np.ndarray
     loaded: np.ndarray
@@ -232,6 +260,7 @@ class PhysicsReport:
     mu: float
     tol: float
     cop_tol: float
+    force_tol: float
     momentum_tol: float
     results: dict[str, CheckResult] = field(default_factory=dict)
     dim: int = 2
@@ -268,8 +297,9 @@ class PhysicsReport:
 
     @property
     def cop_outside_fraction(self) -> float:
-        """Share of the loaded frames whose CoP lies outside the support (beyond cop_tol)."""
-        m = self.cop_margin[self.loaded]
+        """Share of the loaded frames whose CoP lies outside the support (beyond cop_tol and
+        the force error's reach, as the check judges it)."""
+        m = (self.cop_margin + self.cop_reach)[self.loaded]
         return float(np.mean(m < -self.cop_tol)) if m.size else 0.0
 
     def summary(self) -> str:
@@ -454,6 +484,7 @@ def check_physics(
     cop_tol: float = DEFAULT_COP_TOL,
     contact_tol: float = 0.02,
     boundary: int = DEFAULT_BOUNDARY,
+    force_tol: float = DEFAULT_FORCE_TOL,
 ) -> PhysicsReport:
     """Judge whether a motion could happen, by Newton-Euler from its frames.
 
@@ -480,6 +511,10 @@ def check_physics(
     boundary : int
         Frames skipped on each side of a contact change by the flight checks (>= 0,
         default 2: the frame whose stencil straddles the change, and one for a lagging flag).
+    force_tol : float
+        Resolution of the frames' ground force, of body weight (>= 0, default
+        :data:`DEFAULT_FORCE_TOL`; module notes): the friction and CoP checks judge the
+        force within it. 0 judges the frames' force as it is.
 
     Returns
     -------
@@ -507,6 +542,7 @@ def check_physics(
     tol = _positive(tol, "tol")
     cop_tol = _positive(cop_tol, "cop_tol", allow_zero=True)
     contact_tol = _positive(contact_tol, "contact_tol", allow_zero=True)
+    force_tol = _positive(force_tol, "force_tol", allow_zero=True)
     if g is None:
         g = getattr(motion, "g", None)
     g = _positive(9.81 if g is None else g, "g")
@@ -556,7 +592,10 @@ def check_physics(
     cop = np.full((n, dim), np.nan)
     free = np.full(n, np.nan) if dim == 3 else np.zeros(n)
     ratio = np.full(n, np.nan)
+    least = np.full(n, np.nan)
     margin = np.full(n, np.nan)
+    reach = np.full(n, np.nan)
+    delta = force_tol * weight
     if cp.shape[1] == 0:
         if loaded.any():
             raise JumpLabError(
@@ -594,6 +633,9 @@ def check_physics(
             if dim == 2:
                 p[:, 0] = c[:, 0] + (rate[li] + ry * f[:, 0]) / f[:, 1]
                 tangential = np.abs(f[:, 0])
+                # p_x - c_x = (dL/dt + r_y F_x) / F_y moves by r_y dF_x / F_y and
+                # -(p_x - c_x) dF_y / F_y
+                reach[li] = (np.abs(ry) + np.abs(p[:, 0] - c[:, 0])) * delta / f[:, 1]
             else:
                 m = rate[li]
                 rx = (m[:, 2] + ry * f[:, 0]) / f[:, 1]
@@ -602,8 +644,11 @@ def check_physics(
                 p[:, 2] = c[:, 2] + rz
                 free[li] = m[:, 1] - (rz * f[:, 0] - rx * f[:, 2])
                 tangential = np.hypot(f[:, 0], f[:, 2])
+                reach[li] = np.hypot(np.abs(ry) + np.abs(rx), np.abs(ry) + np.abs(rz)) \
+                    * delta / f[:, 1]
             cop[li] = p
             ratio[li] = tangential / f[:, 1]
+            least[li] = np.maximum(tangential - delta, 0.0) / (f[:, 1] + delta)
             loaded_poly = poly[np.searchsorted(idx, li)]
             margin[li] = _polygon_margin(loaded_poly, p)
 
@@ -627,9 +672,10 @@ def check_physics(
     results = {
         "vertical_force_nonnegative": _result(
             "vertical_force_nonnegative", force[:, 1] / weight, np.ones(n, bool), -tol, "low"),
-        "friction_within_cone": _result("friction_within_cone", ratio, loaded,
+        "friction_within_cone": _result("friction_within_cone", least, loaded,
                                         (1.0 + tol) * mu, "high"),
-        "cop_inside_support": _result("cop_inside_support", -margin, loaded, cop_tol, "high"),
+        "cop_inside_support": _result("cop_inside_support", -(margin + reach), loaded, cop_tol,
+                                      "high"),
         "angular_momentum_constant_in_flight": _result(
             "angular_momentum_constant_in_flight", dev, flight, momentum_tol, "high"),
         "com_acceleration_ballistic_in_flight": _result(
@@ -646,7 +692,9 @@ def check_physics(
         cop=cop,
         free_moment=free,
         friction_ratio=ratio,
+        friction_least=least,
         cop_margin=margin,
+        cop_reach=reach,
         support=support,
         ground_height=ground,
         loaded=loaded,
@@ -659,6 +707,7 @@ def check_physics(
         mu=mu,
         tol=tol,
         cop_tol=cop_tol,
+        force_tol=force_tol,
         momentum_tol=momentum_tol,
         results=results,
         dim=dim,

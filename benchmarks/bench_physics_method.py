@@ -81,7 +81,7 @@ def measure(rig, quick: bool = False) -> str:
     ep.plan_physics(rig, warm)                          # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
-    push_f, land_f, still, stepped = [], [], [], []
+    push_f, land_f, still, stepped, tries = [], [], [], [], []
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -98,6 +98,7 @@ def measure(rig, quick: bool = False) -> str:
         bal.append(jump.balanced)
         fell.append(sim.fell)
         stepped.append(jump.landed.step != 0)
+        tries.append(int(jump.options["windup_tries"]))
         still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
         resid.append(sim.energy.relative_residual)
@@ -139,6 +140,9 @@ def measure(rig, quick: bool = False) -> str:
         ["balanced of those that stepped (%)",
          100.0 * float(np.mean(np.array(bal)[np.array(stepped, bool)]))
          if any(stepped) else float("nan"), ""],
+        ["crouches tried: 1 / 2 / 3 or more (% of jumps)",
+         " / ".join(f"{100.0 * float(np.mean(np.minimum(tries, 3) == k)):.1f}" for k in (1, 2, 3))
+         if tries else "", f"at most {ep.WINDUP_TRIES}"],
         ["check_physics ok (%)", 100.0 * float(np.mean(ok)) if ok else float("nan"), "100"],
         ["energy residual max (of the largest term or peak kinetic energy)",
          float(np.max(resid)) if resid else float("nan"), "small"],

@@ -102,10 +102,11 @@ def test_balance_is_reported(jump):
     assert jump.balanced == (sim.balanced and not sim.fell)
 
 
-@pytest.mark.xfail(reason="the landing does not yet stand up balanced on every jump",
-                   strict=False)
 def test_stands_balanced(jump):
-    assert jump.balanced
+    # this jump stands (189 of the benchmark's 200 2D jumps do, 94.5 %); and standing is
+    # the engine's verdict: up on its feet, the CoM over them, nothing else on the floor
+    sim = jump.options["simulation"]
+    assert jump.balanced and sim.balanced and not sim.fell
 
 
 def test_reach_refusal(rig):
@@ -186,7 +187,8 @@ def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
     # feet's centroid, past the toes. No absorbing crouch ends over the feet, so the landing
     # tries the steps, and takes one: the feet end apart in a stride. (Whether the step then
     # stands is the benchmark's measure: of its first 40 targets, 29 end balanced with the
-    # steps and 24 without.)
+    # steps and 24 without, from one crouch each.) One crouch: the landing is what is tested.
+    monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
     target = (0.4, 0.0)
     jump = jl.plan_jump(rig, target, method="physics")
     assert jump.landed.step > 0, jump.landed
@@ -198,6 +200,23 @@ def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
     assert still.landed.step == 0 and still.landed.candidates == len(ep.LANDING_CANDIDATES)
     np.testing.assert_allclose(still.landing, jump.landing, atol=1e-9)   # same touchdown
     assert not still.balanced, "without a step this landing should not stand"
+
+
+def test_a_jump_that_falls_from_its_crouch_tries_the_next(rig, monkeypatch):
+    # 0.5 m ahead: from the seed's crouch (the most balanced of the best-scored samples) the
+    # takeoff throws the CoM too far forward and the landing falls; the next crouch's jump,
+    # aimed and simulated whole again, ends standing
+    target = (0.5, 0.0)
+    jump = jl.plan_jump(rig, target, method="physics")
+    first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
+    assert jump.options["windup_tries"] > 1
+    assert jump.windup.chosen != first
+    assert jump.balanced and jump.landing_error < 0.05, (jump.balanced, jump.landing_error)
+    assert jl.check_physics(jump.motion, mu=DEFAULT_FRICTION).ok
+    monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
+    once = jl.plan_jump(rig, target, method="physics")
+    assert once.options["windup_tries"] == 1 and once.windup.chosen == first
+    assert not once.balanced
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -18,7 +18,12 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    The springs give only part of the push (the actuators the rest), so the budget is scaled
    to the springs' share: the deepest crouch stores the share of the top jump's budget. Of
    the :data:`~.windup.KEEP` best the most balanced is chosen, as the seed does. In the engine
-   the body crouches into it from standing over ``t_windup``.
+   the body crouches into it from standing over ``t_windup``. The crouch sets the takeoff
+   the push can give (how far forward and how fast the CoM leaves), and so where the CoM
+   comes down against the feet: when the jump from it (stages 3-5 and the official run)
+   does not end standing balanced within :data:`TRY_ERROR` of the target, the next best
+   sample by balance is tried, up to :data:`WINDUP_TRIES` (:func:`_windup_tries`), and the
+   try that lands best is kept (:func:`_try_cost`).
 3. **Thrust**: PD set points along a push line (:mod:`.engine_thrust`) with four commands
    (the trunk lean added to the crouch's, the set point's speed, the trunk lean at leg
    extension, the push line's elevation), the first guess from the rig's cached
@@ -171,6 +176,17 @@ SWING_DELAY = 0.05
 #: Share of the CoM's kinetic energy the segments carry relative to the CoM at takeoff when
 #: the reach runs cannot tell.
 SEGMENT_SHARE = 0.1
+#: Crouches the jump tries at most (:func:`_windup_tries`): when the official run of one does
+#: not end standing balanced within :data:`TRY_ERROR` of the target, the thrust, the flight
+#: and the landing are aimed again from the next (the takeoff a crouch can give decides
+#: where the CoM comes down against the feet; the engine's outcome is what tells).
+WINDUP_TRIES = 3
+#: Landing error (m) up to which a balanced jump ends the tries.
+TRY_ERROR = 0.03
+#: What a try's outcome costs in the choice among the tries (m of landing error): not
+#: balanced, and fallen.
+TRY_UNBALANCED = 0.1
+TRY_FELL = 0.1
 
 
 @dataclass(frozen=True)
@@ -458,15 +474,35 @@ def _choose_windup(model, path, n, seed, seg_share, share):
     if not np.isfinite(scores).any():
         raise JumpLabError("no windup sample keeps the feet planted; give more n_samples")
     chosen = int(best[np.argmin(bal[best])])
+    lean_c = float(lean[chosen]) + et.EXTRA_LEAN
     return wu.WindupResult(
         method="physics", samples=pts, feasible=ok, scores=scores,
         acceleration_error=np.full(pts.shape[0], np.nan), energy_error=err,
         balance_error=bal, predicted_acceleration=np.zeros_like(pts), stored_energy=energy,
         best=best, chosen=chosen, required=float(needed[chosen]), pelvis=pts[chosen].copy(),
-        lean=float(lean[chosen]) + et.EXTRA_LEAN, angles=q[chosen],
-        root_rotation=model.rotation(np.array([lean[chosen] + et.EXTRA_LEAN]))[0],
+        lean=lean_c, angles=q[chosen], root_rotation=model.rotation(np.array([lean_c]))[0],
         elastic_energy=float(energy[chosen]),
     )
+
+
+def _windup_tries(model, win) -> list:
+    """The crouches the jump tries, in order (:data:`WINDUP_TRIES` at most): the windup's
+    best-scored samples from the most balanced on, the first the seed's choice. A
+    :class:`~.windup.WindupResult` per crouch, ``chosen`` its sample."""
+    from . import windup as wu
+
+    order = win.best[np.argsort(win.balance_error[win.best], kind="stable")]
+    out = [win]
+    for c in order[1:WINDUP_TRIES]:
+        c = int(c)
+        if not win.feasible[c]:
+            continue
+        q, lean, _ = wu.balanced_pose(model, win.samples[c][None])
+        lean_c = float(lean[0]) + et.EXTRA_LEAN
+        out.append(win.replace(chosen=c, pelvis=win.samples[c].copy(), lean=lean_c,
+                               angles=q[0], root_rotation=model.rotation(np.array([lean_c]))[0],
+                               elastic_energy=float(win.stored_energy[c])))
+    return out
 
 
 def _state_qpos(runner, state):
@@ -962,6 +998,96 @@ def _stages(sim, tw: float, t_off: float, t_td: float):
     return motion, float(t_off), float(t_td)
 
 
+@dataclass(frozen=True)
+class _Try:
+    """One crouch's jump (stages 3-5 and its official run)."""
+
+    win: object
+    thrust: EngineThrust
+    flight: EngineFlight
+    landed: EngineLanding
+    sim: object
+    landing: np.ndarray
+    error: float
+
+
+def _try_cost(tr: _Try) -> float:
+    """What the choice among the tries minimises: the landing error (m), plus
+    :data:`TRY_UNBALANCED` when the jump does not end standing balanced and :data:`TRY_FELL`
+    when it falls."""
+    return (tr.error + TRY_UNBALANCED * (not tr.sim.balanced or tr.sim.fell)
+            + TRY_FELL * bool(tr.sim.fell))
+
+
+def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, offset, tw, g,
+                fps, yaw):
+    """Stages 3-5 from the crouch of ``win`` and the jump's official run (module docstring).
+    Returns a :class:`_Try`, or None when no push from this crouch takes off and comes down."""
+    from ..physics import simulation as sim_mod
+
+    rig = model.rig
+    dt = runner.dt
+    turn = yaw_matrix(yaw) if rig.dim == 3 else np.eye(rig.dim)
+    crouch = ea.Crouch(win.pelvis.copy(), float(win.lean), float(ea.ALPHA))
+    times = np.arange(int(round((tw + 2.0) / dt)) + 1) * dt
+
+    # 3. thrust: the first guess from the command table, aimed on the takeoff state
+    u0 = table.guess(path.v0, SPIN_START)
+    u0[2] = crouch.lean + u0[0] + u0[2]
+    # 4. in-air: the whole flight simulated, the aim corrected on its landing
+    trace: list = []
+    best, runs, rounds, air = _aim_landing(runner, model, state0, times, crouch, tw, u0,
+                                           tgt, path, g, air, offset, trace)
+    if best is None:
+        return None
+    aim_r = best
+    k_td, landing, state_td = best.k_td, best.landing, best.state_td
+    predicted = ea.touchdown_point(aim_r.takeoff_com, aim_r.takeoff_velocity, float(tgt[1]),
+                                   offset, g)[0]
+
+    # 5. landing
+    t_end = float(times[k_td]) + SETTLE_TIME
+    n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
+    n_steps = (n_frames - 1) * runner.per_frame + 1
+    times = np.arange(n_steps) * dt
+    ref, landed = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r,
+                                  air)
+    recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times, ref)
+    landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
+
+    # the official run
+    sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0, duration=(n_frames - 1) / fps,
+                       fps=fps, control="track", reference=(times, ref), target=tgt_world, g=g,
+                       jump=None, options={}, controls_from=(k_td, recorded))
+    motion, t_off, t_td = _stages(sim, tw, aim_r.takeoff_time, float(times[k_td]))
+    # the aim's states are the character's (facing +x); the jump's are the world's
+    v_off = turn @ aim_r.takeoff_velocity
+    c_off = turn @ aim_r.takeoff_com
+    landing = turn @ landing
+    predicted = turn @ predicted
+    error = float(np.linalg.norm(landing - tgt_world))
+    corrections = max(sum(p == "takeoff aim" for p, _, _ in trace) - 1, 0)
+    thrust = EngineThrust(
+        commands=aim_r.commands.copy(), spin=float(aim_r.spin), t_thrust=float(t_off - tw),
+        takeoff_com=c_off, takeoff_velocity=np.asarray(v_off, float), iterations=rounds,
+        runs=runs, residual=aim_r.residual, corrections=corrections,
+        pelvis0=win.pelvis.copy(), lean=float(win.lean),
+        aim_trace=tuple((p, float(e), float(q)) for p, e, q in trace))
+    flight = EngineFlight(float(t_td - t_off), landing.copy(), predicted)
+    # the jump's Simulation carries the jump's events (the engine steps the aim found), not
+    # the first contact gap its own detector would take for a flight: the standing feet
+    # settle into the soft floor from rest with a bounce of about 20 ms
+    sim = dataclasses.replace(sim, motion=motion, takeoff_time=float(t_off),
+                              takeoff_velocity=np.asarray(v_off, float).copy(),
+                              touchdown_time=float(t_td), touchdown=landing.copy(),
+                              landing=landing.copy(), landing_error=error)
+    after_td = sim.step_grf[int(round(float(times[k_td]) / dt)):, 1]
+    landed = dataclasses.replace(
+        landed, balanced=bool(sim.balanced), fell=bool(sim.fell),
+        peak_force=float(after_td.max() / (rig.mass * g)) if after_td.size else float("nan"))
+    return _Try(win, thrust, flight, landed, sim, landing, error)
+
+
 def farthest_physics(rig, target, *, g: float = 9.81, fps: float = 60.0,
                      t_windup: float | None = None) -> np.ndarray:
     """Farthest ground point toward ``target`` (dim,) the physics method plans (its takeoff
@@ -1017,7 +1143,6 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     UnreachableTargetError
         The target needs a faster takeoff than the engine's character achieves.
     """
-    from ..physics import simulation as sim_mod
     from .budget import EnergyBudget
     from .model import rig_model
     from .plan import Jump
@@ -1031,7 +1156,6 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     tgt = turn.T @ tgt_world
     model = rig_model(rig)
     runner = et.engine_runner(rig, g, fps)
-    dt = runner.dt
     offset = _touchdown_offset(model)
 
     # ------------------------------------------------------------ 1. path estimation
@@ -1069,77 +1193,32 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         model.standing_pelvis[1] - deepest[1])
     share = e_deep / max(top_need, 1e-9)
     win = _choose_windup(model, path, n, int(seed), SEGMENT_SHARE, share)
-    crouch = ea.Crouch(win.pelvis.copy(), float(win.lean), float(ea.ALPHA))
-    horizon = tw + 2.0
-    times = np.arange(int(round(horizon / dt)) + 1) * dt
     state0 = runner.initial_state(rig.rest_pose())
 
-    # ------------------------------------------------------------ 3. thrust (aimed)
-    stage = advance(stage, Stage.THRUST)
-    visited.append(stage)
-    ground_y = float(tgt[1])
+    # ------------------------------------------------------------ 3.-5., per crouch
+    # every try aims the thrust (3), simulates the flight (4) and the landing (5) from its
+    # crouch, and runs the whole jump once (_try_crouch)
+    for nxt in (Stage.THRUST, Stage.IN_AIR, Stage.LANDING):
+        stage = advance(stage, nxt)
+        visited.append(stage)
     table = ea.command_table(rig, g=g, fps=fps, t_windup=tw)
-    u0 = table.guess(path.v0, SPIN_START)
-    u0[2] = crouch.lean + u0[0] + u0[2]
-
-    # ------------------------------------------------------------ 4. in-air
-    stage = advance(stage, Stage.IN_AIR)
-    visited.append(stage)
-    trace: list = []
-    best, runs, rounds, air = _aim_landing(runner, model, state0, times, crouch, tw, u0,
-                                           tgt, path, g, air, offset, trace)
-    if best is None:
+    tries, runs = [], 0
+    for w in _windup_tries(model, win):
+        tr = _try_crouch(runner, model, w, table, state0, path, tgt, tgt_world, air, offset,
+                         tw, g, fps, yaw)
+        if tr is None:
+            continue
+        runs += tr.thrust.runs
+        tries.append(tr)
+        if tr.sim.balanced and not tr.sim.fell and tr.error <= TRY_ERROR:
+            break
+    if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")
-    aim_r = best
-    k_td, landing, state_td = best.k_td, best.landing, best.state_td
-    predicted = ea.touchdown_point(aim_r.takeoff_com, aim_r.takeoff_velocity, ground_y,
-                                   offset, g)[0]
-    iterations = rounds
-
-    # ------------------------------------------------------------ 5. landing
-    stage = advance(stage, Stage.LANDING)
-    visited.append(stage)
-    t_end = float(times[k_td]) + SETTLE_TIME
-    n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
-    n_steps = (n_frames - 1) * runner.per_frame + 1
-    times = np.arange(n_steps) * dt
-    ref, landed = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r,
-                                  air)
-    recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times, ref)
-    landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
-
-    # ------------------------------------------------------------ the official run
-    sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0, duration=(n_frames - 1) / fps,
-                       fps=fps, control="track", reference=(times, ref), target=tgt_world, g=g,
-                       jump=None, options={}, controls_from=(k_td, recorded))
-    motion, t_off, t_td = _stages(sim, tw, aim_r.takeoff_time, float(times[k_td]))
-    # the aim's states are the character's (facing +x); the jump's are the world's
-    v_off = turn @ aim_r.takeoff_velocity
-    c_off = turn @ aim_r.takeoff_com
-    landing = turn @ landing
-    predicted = turn @ predicted
-    t_air_sim = t_td - t_off
-    error = float(np.linalg.norm(landing - tgt_world))
-    corrections = max(sum(p == "takeoff aim" for p, _, _ in trace) - 1, 0)
-    thrust = EngineThrust(
-        commands=aim_r.commands.copy(), spin=float(aim_r.spin), t_thrust=float(t_off - tw),
-        takeoff_com=c_off, takeoff_velocity=np.asarray(v_off, float), iterations=iterations,
-        runs=runs, residual=aim_r.residual, corrections=corrections,
-        pelvis0=win.pelvis.copy(), lean=float(win.lean),
-        aim_trace=tuple((p, float(e), float(q)) for p, e, q in trace))
-    flight = EngineFlight(float(t_air_sim), landing.copy(), predicted)
-    # the jump's Simulation carries the jump's events (the engine steps the aim found), not
-    # the first contact gap its own detector would take for a flight: the standing feet
-    # settle into the soft floor from rest with a bounce of about 20 ms
-    sim = dataclasses.replace(sim, motion=motion, takeoff_time=float(t_off),
-                              takeoff_velocity=np.asarray(v_off, float).copy(),
-                              touchdown_time=float(t_td), touchdown=landing.copy(),
-                              landing=landing.copy(), landing_error=error)
-    after_td = sim.step_grf[int(round(float(times[k_td]) / dt)):, 1]
-    landed = dataclasses.replace(
-        landed, balanced=bool(sim.balanced), fell=bool(sim.fell),
-        peak_force=float(after_td.max() / (rig.mass * g)) if after_td.size else float("nan"))
+    tr = min(tries, key=_try_cost)
+    win, motion, sim, thrust = tr.win, tr.sim.motion, tr.sim, tr.thrust
+    c_off, v_off, landing, error = thrust.takeoff_com, thrust.takeoff_velocity, tr.landing, \
+        tr.error
     i_w = min(int(round(tw * fps)), motion.n_frames - 1)
     q_w = motion.angles[i_w]
     stored = float(mus.total_energy(rig, q_w))
@@ -1150,12 +1229,13 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         target=tgt_world, landing=landing.copy(), landing_error=error,
         takeoff_velocity=np.asarray(v_off, float),
         planned_velocity=turn @ np.asarray(path.v0, float),
-        t_air=float(t_air_sim), t_windup=tw, t_thrust=float(t_off - tw), method="physics",
+        t_air=float(tr.flight.t_air), t_windup=tw, t_thrust=float(thrust.t_thrust),
+        method="physics",
         motion=motion, balanced=bool(sim.balanced and not sim.fell),
         windup=win.replace(angles=q_w), budget=budget,
         path=np.asarray(path.path(), float) @ turn.T, estimate=path, thrust=thrust,
-        flight=flight, landed=landed, max_speed=float(reach.v_max), stages=tuple(visited),
-        yaw=float(yaw),
+        flight=tr.flight, landed=tr.landed, max_speed=float(reach.v_max),
+        stages=tuple(visited), yaw=float(yaw),
         options={"seed": int(seed), "n_samples": n, "fps": fps, "simulation": sim,
-                 "engine_runs": runs},
+                 "engine_runs": runs, "windup_tries": len(tries)},
     )

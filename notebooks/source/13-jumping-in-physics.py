@@ -224,6 +224,13 @@ assert far[0] < 1.25, "the engine's character should reach less than half of a p
 # $M g\,\Delta h$ and the segments' own kinetic energy (a tenth more). The springs give only
 # part of the push, so the need is scaled down by their share; of the best samples the most
 # balanced is chosen.
+#
+# The crouch also sets the takeoff the push can give: how far forward the CoM leaves the
+# ground and how fast, and so where it comes down against the feet. That is only known once
+# the jump has been simulated. When a jump does not end standing balanced within 3 cm of the
+# target, the planner aims and simulates the whole jump again from the next of the best
+# samples, by balance, up to `ep.WINDUP_TRIES` crouches, and keeps the try that lands best
+# (balanced first): `jump.options["windup_tries"]` says how many it simulated.
 
 # %%
 wd = jump.windup
@@ -234,7 +241,7 @@ ax.plot(heights[ok], wd.stored_energy[ok], ".", color="0.6", ms=4, label="feasib
 ax.plot(heights[wd.best], wd.stored_energy[wd.best], "o", mfc="none", color="C0",
         label="best scores")
 ax.plot(heights[wd.chosen], wd.stored_energy[wd.chosen], "*", ms=12, color="C3",
-        label="chosen (most balanced)")
+        label="chosen (the kept try)")
 ax.axhline(wd.required, color="C1", ls="--", lw=1, label="energy needed")
 ax.set_xlabel("pelvis height of the crouch (m)")
 ax.set_ylabel("elastic energy stored (J)")
@@ -418,10 +425,10 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # `jump.landed.offsets`). The controls it kept are replayed in the jump's own run.
 
 # %%
-rows = ["| target | crouch depth (set point) | lean | duration | step | feedback rounds | "
-        "offsets at the end (ankle, knee, hip, spine) | fell | balanced at the end | "
-        "CoM beyond the feet at the end | Newton-Euler, whole jump |",
-        "|---|---|---|---|---|---|---|---|---|---|---|"]
+rows = ["| target | crouches tried | crouch depth (set point) | lean | duration | step | "
+        "feedback rounds | offsets at the end (ankle, knee, hip, spine) | fell | "
+        "balanced at the end | CoM beyond the feet at the end | Newton-Euler, whole jump |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}
 for x in targets:
     j = jumps[x]
@@ -431,7 +438,8 @@ for x in targets:
     c = mo.com[-1, 0]
     beyond = max(c - feet.max(), feet.min() - c, 0.0)
     offsets = ", ".join(f"{o:+.2f}" for o in j.landed.offsets)
-    rows.append(f"| {x:.2f} m | {j.landed.depth:.2f} m | {j.landed.lean:+.1f} rad | "
+    rows.append(f"| {x:.2f} m | {j.options['windup_tries']} | {j.landed.depth:.2f} m | "
+                f"{j.landed.lean:+.1f} rad | "
                 f"{j.landed.absorb_time:.2f} s | {j.landed.step:.1f} rad | "
                 f"{j.landed.feedback_rounds} | {offsets} rad | "
                 f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm | "
@@ -439,6 +447,8 @@ for x in targets:
 display(Markdown("\n".join(rows)))
 assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (
     "the feedback looks again every 0.1 s for 0.8 s after touchdown")
+assert all(1 <= jumps[x].options["windup_tries"] <= ep.WINDUP_TRIES for x in targets), (
+    "every jump simulates one crouch and at most WINDUP_TRIES")
 n_bal = sum(jumps[x].balanced for x in targets)
 n_fell = sum(jumps[x].options["simulation"].fell for x in targets)
 display(Markdown(f"Of the {len(targets)} jumps, {n_bal} end balanced and {n_fell} fell: "
@@ -894,8 +904,8 @@ display(Markdown(
 # ## 7. Replan the physics jump
 #
 # The slider replans `plan_jump(rig, (x, 0), method="physics")` when you release it (the three
-# targets above are cached); the panel says how long the plan took, about a second or more
-# (measured below). Beyond the reach the planner refuses with the farthest point it can plan.
+# targets above are cached); the panel says how long the plan took: a few seconds, and two or
+# three times that when the jump is tried from a second or third crouch (measured below). Beyond the reach the planner refuses with the farthest point it can plan.
 
 # %%
 from jumplab.widgets.landing import ReplanPanel
@@ -1046,6 +1056,9 @@ plt.show()
 #   absorbing crouch ends balanced, the 2D planner tries recovery steps, and the body may
 #   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
 #   which the step does not plan, so the 3D landing does not step.
+# - Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
+#   crouch's: a jump that does not stand is planned again from the next crouch, up to
+#   three, and the try that lands best is kept.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

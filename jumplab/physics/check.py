@@ -53,9 +53,10 @@ and judges five checks (design notes, section 7):
 **The frames' force resolution** ``force_tol`` (default :data:`DEFAULT_FORCE_TOL`, of body
 weight). An engine's own ground force, averaged over a frame's stencil with the second
 difference's weights, differs from the frames' ``M (c'' − g)``: on simulated 2D jumps at 60
-frames/s with 1 ms engine steps by 1e-4 body weights in the median, 0.002 in nine frames of
-ten and at most 0.02 (at impacts, where the load is several body weights); on the frames
-loaded below half a body weight by at most 0.009. The engine advances the positions by each
+frames/s with 1 ms engine steps by 1e-4 body weights in the median and 0.002 in nine frames
+of ten; at impacts, where the load is several body weights, by up to 0.02, and by 0.13 at a
+violent takeoff whose load fell from 6.7 to 0.12 body weights in three frames; on the other
+frames loaded below half a body weight by at most 0.009. The engine advances the positions by each
 step's end velocity while the CoM is a nonlinear function of the joint angles, so the two
 differ where the segments turn fast. That error is absolute: at a load of 0.1 body weight
 (a foot leaving the ground, a bounce after a landing) it moves the friction ratio by 0.1-0.2

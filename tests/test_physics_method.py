@@ -103,7 +103,7 @@ def test_balance_is_reported(jump):
 
 
 def test_stands_balanced(jump):
-    # this jump stands (189 of the benchmark's 200 2D jumps do, 94.5 %); and standing is
+    # this jump stands (196 of the benchmark's 200 2D jumps do, 98 %); and standing is
     # the engine's verdict: up on its feet, the CoM over them, nothing else on the floor
     sim = jump.options["simulation"]
     assert jump.balanced and sim.balanced and not sim.fell
@@ -180,6 +180,12 @@ def test_the_recovery_step_swings_one_leg_forward_and_stays_in_a_stride(rig):
     others = np.delete(out, [names.index(n) for n in ("hip_r.flex", "hip_l.flex",
                                                       "knee_r.flex")], axis=1)
     assert not others.any()
+    # the stance hip's share is the candidate's: 0 leaves the back leg where it is
+    for share in ep.STEP_STANCES:
+        alt = ep._step_offsets(rig, times, t_td, hip, share)
+        np.testing.assert_allclose(alt[end, names.index("hip_l.flex")], -share * hip)
+        np.testing.assert_array_equal(np.delete(alt, names.index("hip_l.flex"), axis=1),
+                                      np.delete(out, names.index("hip_l.flex"), axis=1))
 
 
 def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
@@ -205,7 +211,9 @@ def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
 def test_a_jump_that_falls_from_its_crouch_tries_the_next(rig, monkeypatch):
     # 0.5 m ahead: from the seed's crouch (the most balanced of the best-scored samples) the
     # takeoff throws the CoM too far forward and the landing falls; the next crouch's jump,
-    # aimed and simulated whole again, ends standing
+    # aimed and simulated whole again, ends standing. One landing per crouch: the crouch's
+    # tries are what is tested.
+    monkeypatch.setattr(ep, "LANDING_TRIES", 1)
     target = (0.5, 0.0)
     jump = jl.plan_jump(rig, target, method="physics")
     first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
@@ -217,6 +225,30 @@ def test_a_jump_that_falls_from_its_crouch_tries_the_next(rig, monkeypatch):
     once = jl.plan_jump(rig, target, method="physics")
     assert once.options["windup_tries"] == 1 and once.windup.chosen == first
     assert not once.balanced
+
+
+def test_a_landing_that_does_not_stand_gives_way_to_the_next_of_the_ranking(rig, monkeypatch):
+    # 0.35 m ahead, from the seed's crouch only: the landing the choice ranks first does not
+    # stand once its feedback has run; the second, run the same way from the same touchdown,
+    # does
+    monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
+    target = (0.35, 0.0)
+    jump = jl.plan_jump(rig, target, method="physics")
+    assert 2 <= jump.landed.tries <= ep.LANDING_TRIES, jump.landed
+    assert jump.balanced, jump.landed
+    assert jl.check_physics(jump.motion, mu=DEFAULT_FRICTION).ok
+    monkeypatch.setattr(ep, "LANDING_TRIES", 1)
+    first = jl.plan_jump(rig, target, method="physics")
+    assert first.landed.tries == 1 and not first.balanced
+    assert first.windup.chosen == jump.windup.chosen
+    np.testing.assert_allclose(first.landing, jump.landing, atol=1e-9)   # same touchdown
+    np.testing.assert_array_equal(first.motion.angles[:first.motion.stage_frames(
+        jl.Stage.LANDING)[0]], jump.motion.angles[:jump.motion.stage_frames(
+            jl.Stage.LANDING)[0]])                                    # the same jump until then
+    assert ((first.landed.depth, first.landed.lean, first.landed.absorb_time, first.landed.step,
+             first.landed.step_stance) != (jump.landed.depth, jump.landed.lean,
+                                           jump.landed.absorb_time, jump.landed.step,
+                                           jump.landed.step_stance))
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -52,7 +52,8 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    predicts, from the body's state, the crouch with set-point offsets of the ankles, knees,
    hips and spine moved either way, and the one whose capture point ends deepest inside the
    feet (still, upright, not fallen) is kept for the next chunk. The kept controls are
-   replayed in the official run.
+   replayed in the official run. When that run does not end standing balanced, the next
+   landing of the choice's ranking is run the same way, up to :data:`LANDING_TRIES`.
 
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
@@ -108,14 +109,22 @@ SETTLE_TIME = 1.5
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))
 #: Landing candidates with a recovery step (:func:`_step_offsets`): crouch depth (m), trunk
-#: lean (rad), absorb time (s) and the step's hip flexion (rad). 2D only: a 3D body standing
+#: lean (rad), absorb time (s), the step's hip flexion (rad) and the share of it the stance
+#: hip extends (:data:`STEP_STANCES`). 2D only: a 3D body standing
 #: on one leg must also balance sideways, which the step does not plan (on 200 3D targets
 #: with steps, 40 % stepped and 7.5 % of those ended balanced; 30.5 % of all, against
 #: 39.5 % without).
-STEP_CANDIDATES = tuple((d, lean, 0.15, a) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
-                        for a in (0.4, 0.7))
+#: The stance hip's shares of the step: 0.5 pushes the trunk over the front foot; 0 leaves
+#: the back leg under the body, which catches a body still rising off the back foot, and 1
+#: drives the hips over the front foot, which catches one that would stop short of it. Of the
+#: 11 benchmark jumps (2D) that ended unbalanced from all their crouches with the share 0.5
+#: alone, 6 end balanced with 0 alone and 7 with 1 alone; with the three as candidates, 7,
+#: and 190 of the 200 (189 before: others lost what these gained).
+STEP_STANCES = (0.0, 0.5, 1.0)
+STEP_CANDIDATES = tuple((d, lean, 0.15, a, s) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
+                        for a in (0.4, 0.7) for s in STEP_STANCES)
 #: The recovery step: delay after the touchdown, duration of the swing (s), knee lift at
-#: mid-swing (rad) and the share of the step's hip flexion the stance hip extends.
+#: mid-swing (rad) and the default share of the step's hip flexion the stance hip extends.
 STEP_DELAY = 0.03
 STEP_TIME = 0.3
 STEP_LIFT = 0.9
@@ -176,6 +185,11 @@ SWING_DELAY = 0.05
 #: Share of the CoM's kinetic energy the segments carry relative to the CoM at takeoff when
 #: the reach runs cannot tell.
 SEGMENT_SHARE = 0.1
+#: Landings of the choice's ranking the jump runs at most, each with its feedback and the
+#: official run, until one ends standing balanced (the engine's outcome after the feedback
+#: is what tells; the choice sees the open-loop candidates only). On the benchmark's 200 2D
+#: targets: balanced 190 -> 196, jumps that needed a second or third crouch 35 % -> 24 %.
+LANDING_TRIES = 3
 #: Crouches the jump tries at most (:func:`_windup_tries`): when the official run of one does
 #: not end standing balanced within :data:`TRY_ERROR` of the target, the thrust, the flight
 #: and the landing are aimed again from the next (the takeoff a crouch can give decides
@@ -280,6 +294,11 @@ class EngineLanding:
     step : float
         Hip flexion of the recovery step the landing took (rad; 0: none, negative: back),
         see :func:`_step_offsets`.
+    step_stance : float
+        The share of it the stance hip extended (0 without a step).
+    tries : int
+        Landings of the ranking run with their feedback before one stood (at most
+        :data:`LANDING_TRIES`).
     """
 
     depth: float
@@ -292,6 +311,8 @@ class EngineLanding:
     feedback_rounds: int = 0
     offsets: np.ndarray = None
     step: float = 0.0
+    step_stance: float = 0.0
+    tries: int = 1
 
 
 def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g,
@@ -827,29 +848,33 @@ def _swing_time(model, crouch, tw, commands) -> float:
 
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):
-    """Stage 5: simulate the landing candidates from the touchdown state and choose: the
+    """Stage 5: simulate the landing candidates from the touchdown state and rank them: the
     absorbing crouches of :data:`LANDING_CANDIDATES` first, and when none of them ends
     standing over the feet, the recovery steps of :data:`STEP_CANDIDATES` as well (a body
-    whose capture point lies beyond its toes cannot stop over its feet: it steps)."""
+    whose capture point lies beyond its toes cannot stop over its feet: it steps).
+
+    Returns the :data:`LANDING_TRIES` best as (set points (n, n_dof), EngineLanding), best
+    first: those that end over the feet by how far inside and how still (a step costs
+    :data:`STEP_COST`), then those that stay up, then the rest."""
     rig = model.rig
     t_td = float(times[k_td])
     t_sw = [_swing_time(model, crouch, tw, aim_r.commands)]
 
     def simulate(cands):
         angles = np.empty((len(cands), times.shape[0], rig.n_dof))
-        for i, (d, lean, ta, step) in enumerate(cands):
+        for i, (d, lean, ta, step, stance) in enumerate(cands):
             s = ea.commands_schedule(model, times, crouch, tw, aim_r.commands, t_takeoff=t_sw,
                                      t_touchdown=[t_td], air=air,
                                      absorb=et.absorb_pose(model, d, lean), absorb_time=ta)
             angles[i] = s.angles[0]
             if step:
-                angles[i] += _step_offsets(rig, times, t_td, step)
+                angles[i] += _step_offsets(rig, times, t_td, step, stance)
         angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
         ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
         fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))
         return angles, fell, margin, speed
 
-    cands = tuple(c + (0.0,) for c in LANDING_CANDIDATES)
+    cands = tuple(c + (0.0, 0.0) for c in LANDING_CANDIDATES)
     angles, fell, margin, speed = simulate(cands)
     ok = ~fell & (margin > 0)
     if not ok.any() and STEP_CANDIDATES and rig.dim == 2:
@@ -859,22 +884,26 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
                                        zip((angles, fell, margin, speed), more, strict=True))
         ok = ~fell & (margin > 0)
     cost = -margin + 0.2 * speed + STEP_COST * np.array([c[3] != 0 for c in cands])
-    score = np.where(ok, cost, np.inf)
-    if not np.isfinite(score).any():
-        score = np.where(~fell, cost, 1e6 - margin)
-    i = int(np.argmin(score))
-    d, lean, ta, step = cands[i]
-    return angles[i], EngineLanding(float(d), float(lean), float(ta), bool(ok[i]),
-                                    bool(fell[i]), len(cands), step=float(step))
+    # the ones that end over the feet first, then the ones that stay up, then the rest
+    score = np.where(ok, cost, np.where(~fell, 1e3 + cost, 1e6 - margin))
+    out = []
+    for i in np.argsort(score, kind="stable")[:LANDING_TRIES]:
+        d, lean, ta, step, stance = cands[i]
+        out.append((angles[i], EngineLanding(float(d), float(lean), float(ta), bool(ok[i]),
+                                             bool(fell[i]), len(cands), step=float(step),
+                                             step_stance=float(stance))))
+    return out
 
 
-def _step_offsets(rig, times, t_td: float, hip: float) -> np.ndarray:
+def _step_offsets(rig, times, t_td: float, hip: float,
+                  stance: float = STEP_STANCE) -> np.ndarray:
     """Set-point offsets (n, n_dof) of a recovery step after the touchdown at ``t_td`` (s),
     at step times ``times`` (n,): from :data:`STEP_DELAY` on, over :data:`STEP_TIME`, the
     right hip flexes by ``hip`` (rad; a step back for ``hip`` < 0) with the weight
     w = 3u² - 2u³ of the swing's share u, the right knee lifts the foot by
-    :data:`STEP_LIFT` sin(π u), and the left hip extends by :data:`STEP_STANCE` ``hip`` w.
-    The offsets stay after the swing, so the body stands up in a stride.
+    :data:`STEP_LIFT` sin(π u), and the left hip extends by ``stance`` ``hip`` w (a share,
+    default :data:`STEP_STANCE`). The offsets stay after the swing, so the body stands up in
+    a stride.
 
     >>> import jumplab as jl
     >>> rig = jl.humanoid_2d()
@@ -892,7 +921,7 @@ def _step_offsets(rig, times, t_td: float, hip: float) -> np.ndarray:
     names = rig.dof_names
     out[:, names.index("hip_r.flex")] = hip * w
     out[:, names.index("knee_r.flex")] = STEP_LIFT * lift
-    out[:, names.index("hip_l.flex")] = -STEP_STANCE * hip * w
+    out[:, names.index("hip_l.flex")] = -stance * hip * w
     return out
 
 
@@ -1050,15 +1079,24 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
     n_steps = (n_frames - 1) * runner.per_frame + 1
     times = np.arange(n_steps) * dt
-    ref, landed = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r,
-                                  air)
-    recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times, ref)
-    landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
-
-    # the official run
-    sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0, duration=(n_frames - 1) / fps,
-                       fps=fps, control="track", reference=(times, ref), target=tgt_world, g=g,
-                       jump=None, options={}, controls_from=(k_td, recorded))
+    # each of the best landings with its feedback, and the jump's official run, until one
+    # stands (the touchdown is the same for all: only the landing differs)
+    runs_of = []
+    for ref, landed in _landing_choice(runner, model, state_td, k_td, times, crouch, tw,
+                                       aim_r, air):
+        recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times,
+                                                         ref)
+        landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
+        sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0,
+                           duration=(n_frames - 1) / fps, fps=fps, control="track",
+                           reference=(times, ref), target=tgt_world, g=g, jump=None,
+                           options={}, controls_from=(k_td, recorded))
+        runs_of.append((not sim.balanced or sim.fell, bool(sim.fell), len(runs_of), sim,
+                        landed))
+        if sim.balanced and not sim.fell:
+            break
+    *_, sim, landed = min(runs_of, key=lambda r: r[:3])
+    landed = dataclasses.replace(landed, tries=len(runs_of))
     motion, t_off, t_td = _stages(sim, tw, aim_r.takeoff_time, float(times[k_td]))
     # the aim's states are the character's (facing +x); the jump's are the world's
     v_off = turn @ aim_r.takeoff_velocity

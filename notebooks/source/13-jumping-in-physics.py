@@ -409,11 +409,12 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 #
 # A body whose capture point lies beyond its toes cannot stop over its feet, whatever it
 # does with them. People step. When no crouch ends over the feet, the planner (in 2D)
-# simulates eight recovery steps too (`ep.STEP_CANDIDATES`: two step lengths, the right hip
-# flexed 0.4 or 0.7 rad while the knee lifts the foot and the left hip extends half as much,
-# each from four of the crouches) and takes one if it does better by more than
-# `ep.STEP_COST` of balance margin; the body then stands up in a stride (`jump.landed.step`,
-# the step's hip flexion, 0 for none).
+# simulates 24 recovery steps too (`ep.STEP_CANDIDATES`: the right hip flexed 0.4 or 0.7 rad
+# while the knee lifts the foot, the left hip extending none, half or all of that, each from
+# four of the crouches) and takes one if it does better by more than `ep.STEP_COST` of
+# balance margin; the body then stands up in a stride (`jump.landed.step`, the step's hip
+# flexion, 0 for none, and `jump.landed.step_stance`, the stance hip's share). Which share
+# stands differs from jump to jump: the engine's outcome chooses it, as it chooses the crouch.
 #
 # That choice is made once, at touchdown, and a body that lands a few centimetres off keeps
 # rolling. So the landing then runs with feedback through the engine's own prediction (a
@@ -423,12 +424,18 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # $\xi = x + v\sqrt{h/g}$ ends deepest inside the feet, with the CoM still and the trunk
 # upright and no fall on the way, for the next 0.1 s (`jump.landed.feedback_rounds`,
 # `jump.landed.offsets`). The controls it kept are replayed in the jump's own run.
+#
+# The choice sees each candidate as it would go without the feedback; what the body does with
+# it is known only after. So when the chosen landing, with its feedback, does not end
+# standing balanced, the planner runs the next of the choice's ranking the same way (the
+# touchdown is the same: only the landing differs), up to `ep.LANDING_TRIES`, before it
+# tries another crouch (`jump.landed.tries`).
 
 # %%
-rows = ["| target | crouches tried | crouch depth (set point) | lean | duration | step | "
+rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | duration | step | "
         "feedback rounds | offsets at the end (ankle, knee, hip, spine) | fell | "
         "balanced at the end | CoM beyond the feet at the end | Newton-Euler, whole jump |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}
 for x in targets:
     j = jumps[x]
@@ -438,9 +445,11 @@ for x in targets:
     c = mo.com[-1, 0]
     beyond = max(c - feet.max(), feet.min() - c, 0.0)
     offsets = ", ".join(f"{o:+.2f}" for o in j.landed.offsets)
-    rows.append(f"| {x:.2f} m | {j.options['windup_tries']} | {j.landed.depth:.2f} m | "
+    rows.append(f"| {x:.2f} m | {j.options['windup_tries']} | {j.landed.tries} | "
+                f"{j.landed.depth:.2f} m | "
                 f"{j.landed.lean:+.1f} rad | "
-                f"{j.landed.absorb_time:.2f} s | {j.landed.step:.1f} rad | "
+                f"{j.landed.absorb_time:.2f} s | {j.landed.step:.1f} rad "
+                f"(stance {j.landed.step_stance:.1f}) | "
                 f"{j.landed.feedback_rounds} | {offsets} rad | "
                 f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm | "
                 f"{'passes' if whole[x].ok else 'fails ' + ', '.join(whole[x].failed)} |")
@@ -449,6 +458,8 @@ assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (
     "the feedback looks again every 0.1 s for 0.8 s after touchdown")
 assert all(1 <= jumps[x].options["windup_tries"] <= ep.WINDUP_TRIES for x in targets), (
     "every jump simulates one crouch and at most WINDUP_TRIES")
+assert all(1 <= jumps[x].landed.tries <= ep.LANDING_TRIES for x in targets), (
+    "every crouch runs one landing and at most LANDING_TRIES")
 n_bal = sum(jumps[x].balanced for x in targets)
 n_fell = sum(jumps[x].options["simulation"].fell for x in targets)
 display(Markdown(f"Of the {len(targets)} jumps, {n_bal} end balanced and {n_fell} fell: "
@@ -1056,9 +1067,10 @@ plt.show()
 #   absorbing crouch ends balanced, the 2D planner tries recovery steps, and the body may
 #   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
 #   which the step does not plan, so the 3D landing does not step.
-# - Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
-#   crouch's: a jump that does not stand is planned again from the next crouch, up to
-#   three, and the try that lands best is kept.
+# - A landing that does not stand with its feedback gives way to the next of the choice's
+#   ranking, up to three. Where the CoM comes down against the feet is the takeoff's, and
+#   the takeoff is the crouch's: a jump that still does not stand is planned again from the
+#   next crouch, up to three, and the try that lands best is kept.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

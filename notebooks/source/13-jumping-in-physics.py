@@ -432,8 +432,8 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # tries another crouch (`jump.landed.tries`).
 
 # %%
-rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | duration | step | "
-        "feedback rounds | offsets at the end (ankle, knee, hip, spine) | fell | "
+rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | "
+        "duration | step | feedback rounds | offsets at the end (ankle, knee, hip, spine) | fell | "
         "balanced at the end | CoM beyond the feet at the end | Newton-Euler, whole jump |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}

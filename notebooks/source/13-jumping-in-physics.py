@@ -433,9 +433,9 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 
 # %%
 rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | "
-        "duration | step | feedback rounds | offsets at the end (ankle, knee, hip, spine) | fell | "
-        "balanced at the end | CoM beyond the feet at the end | Newton-Euler, whole jump |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        "duration | step (stance share) | feedback rounds | offsets at the end (ankle, knee, "
+        "hip, spine) | at the end | CoM beyond the feet | Newton-Euler |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}
 for x in targets:
     j = jumps[x]
@@ -449,9 +449,10 @@ for x in targets:
                 f"{j.landed.depth:.2f} m | "
                 f"{j.landed.lean:+.1f} rad | "
                 f"{j.landed.absorb_time:.2f} s | {j.landed.step:.1f} rad "
-                f"(stance {j.landed.step_stance:.1f}) | "
+                f"({j.landed.step_stance:.1f}) | "
                 f"{j.landed.feedback_rounds} | {offsets} rad | "
-                f"{s.fell} | {j.balanced} | {100 * beyond:.1f} cm | "
+                f"{'balanced' if j.balanced else 'fell' if s.fell else 'up, not balanced'} | "
+                f"{100 * beyond:.1f} cm | "
                 f"{'passes' if whole[x].ok else 'fails ' + ', '.join(whole[x].failed)} |")
 display(Markdown("\n".join(rows)))
 assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (

@@ -114,12 +114,12 @@ LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6,
 #: on one leg must also balance sideways, which the step does not plan (on 200 3D targets
 #: with steps, 40 % stepped and 7.5 % of those ended balanced; 30.5 % of all, against
 #: 39.5 % without).
-#: The stance hip's shares of the step: 0.5 pushes the trunk over the front foot; 0 leaves
-#: the back leg under the body, which catches a body still rising off the back foot, and 1
-#: drives the hips over the front foot, which catches one that would stop short of it. Of the
-#: 11 benchmark jumps (2D) that ended unbalanced from all their crouches with the share 0.5
-#: alone, 6 end balanced with 0 alone and 7 with 1 alone; with the three as candidates, 7,
-#: and 190 of the 200 (189 before: others lost what these gained).
+#: The stance hip's shares of the step: 0 leaves the back hip's set point where it was, 0.5
+#: extends it half as far as the front hip flexes (the one share before), 1 as far. Which
+#: one stands differs from jump to jump: of the 11 benchmark jumps (2D) that ended
+#: unbalanced from all their crouches with the share 0.5 alone, 6 end balanced with 0 alone
+#: and 7 with 1 alone; with the three as candidates, 7, and 190 of the 200 (189 before:
+#: others lost what these gained).
 STEP_STANCES = (0.0, 0.5, 1.0)
 STEP_CANDIDATES = tuple((d, lean, 0.15, a, s) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
                         for a in (0.4, 0.7) for s in STEP_STANCES)
@@ -188,7 +188,8 @@ SEGMENT_SHARE = 0.1
 #: Landings of the choice's ranking the jump runs at most, each with its feedback and the
 #: official run, until one ends standing balanced (the engine's outcome after the feedback
 #: is what tells; the choice sees the open-loop candidates only). On the benchmark's 200 2D
-#: targets: balanced 190 -> 196, jumps that needed a second or third crouch 35 % -> 24 %.
+#: targets: balanced 190 -> 196, jumps that needed a second or third crouch 35 % -> 24 %;
+#: on the 200 3D targets, balanced 62 -> 69.5 %.
 LANDING_TRIES = 3
 #: Crouches the jump tries at most (:func:`_windup_tries`): when the official run of one does
 #: not end standing balanced within :data:`TRY_ERROR` of the target, the thrust, the flight

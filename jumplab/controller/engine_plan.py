@@ -510,15 +510,14 @@ def _choose_windup(model, path, n, seed, seg_share, share):
 def _windup_tries(model, win) -> list:
     """The crouches the jump tries, in order (:data:`WINDUP_TRIES` at most): the windup's
     best-scored samples from the most balanced on, the first the seed's choice. A
-    :class:`~.windup.WindupResult` per crouch, ``chosen`` its sample."""
+    :class:`~.windup.WindupResult` per crouch, ``chosen`` its sample (every best sample is
+    feasible: an infeasible one scores infinity and is never among them)."""
     from . import windup as wu
 
     order = win.best[np.argsort(win.balance_error[win.best], kind="stable")]
     out = [win]
     for c in order[1:WINDUP_TRIES]:
         c = int(c)
-        if not win.feasible[c]:
-            continue
         q, lean, _ = wu.balanced_pose(model, win.samples[c][None])
         lean_c = float(lean[0]) + et.EXTRA_LEAN
         out.append(win.replace(chosen=c, pelvis=win.samples[c].copy(), lean=lean_c,

@@ -208,3 +208,13 @@ def test_midpoint_momentum_matches_the_exact_momentum_halfway(rig):
     scale = np.abs(exact.angular).max()
     assert_allclose(mid.angular, exact.angular, atol=2e-3 * scale)
     assert_allclose(mid.linear, exact.linear, atol=2e-3 * np.abs(exact.linear).max())
+    # stride 2 is stride 1 on every other frame
+    wide = mm.motion_midpoint_momentum(mo, stride=2)
+    for off in (0, 1):
+        sub = Motion.from_angles(rig, t[off::2], [Stage.IN_AIR] * len(t[off::2]), q[off::2],
+                                 rp[off::2], rr[off::2])
+        assert_allclose(wide.angular[off::2], mm.motion_midpoint_momentum(sub).angular,
+                        rtol=1e-9, atol=1e-9)
+    for bad in (0, n, 1.5, True):
+        with pytest.raises(jl.JumpLabError, match="stride"):
+            mm.motion_midpoint_momentum(mo, stride=bad)

@@ -200,6 +200,61 @@ def test_a_light_load_is_judged_within_the_frames_force_resolution(rig):
         check_physics(standing(rig), force_tol=-0.1)
 
 
+def test_the_frames_truncation_error_joins_their_resolution(rig):
+    # a body bobbing at 3 Hz: the second difference's error, M (c''_dt - c''), against
+    # Richardson's estimate from the frames alone, (c''_2dt - c''_dt) / 3
+    n = 40
+    t = np.arange(n) / FPS
+    w, amp = 2 * np.pi * 3.0, 0.02
+    root = np.tile(rig.root.offset, (n, 1))
+    root[:, 1] += amp * np.sin(w * t)
+    rep = check_physics(standing(rig, n, root=root))
+    weight = rep.weight
+    err = rep.mass * np.abs(rep.com_acceleration[:, 1] + amp * w * w * np.sin(w * t))
+    est = rep.force_resolution - DEFAULT_FORCE_TOL * weight
+    sel = np.zeros(n, bool)
+    sel[2:-2] = np.abs(np.sin(w * t[2:-2])) > 0.3
+    assert sel.sum() > 20
+    assert_allclose(est[sel], err[sel], rtol=0.02)
+    assert est.max() > 0.004 * weight   # not nothing: 0.5 % of body weight at the peaks
+    assert rep.loaded.all()
+    # the CoP's reach takes it in: ((|h - c_y| + |p - c|) delta + moment error) / F_y
+    k = int(np.flatnonzero(sel)[3])
+    lever = rep.com[k, 1] - rep.ground_height[k]
+    d, e = rep.force_resolution[k], rep.moment_resolution[k]
+    axes = [abs(rep.cop[k, 0] - rep.com[k, 0])]
+    if rig.dim == 3:
+        axes.append(abs(rep.cop[k, 2] - rep.com[k, 2]))
+    want = np.linalg.norm([(lever + a) * d + e for a in axes]) / rep.force[k, 1]
+    assert rep.cop_reach[k] == pytest.approx(want, rel=1e-9)
+    # without it, force_tol alone; standing still there is nothing to add
+    off = check_physics(standing(rig, n, root=root), truncation=False)
+    assert_allclose(off.force_resolution, DEFAULT_FORCE_TOL * weight, rtol=1e-12)
+    assert_allclose(off.moment_resolution, 0.0, atol=0)
+    still = check_physics(standing(rig))
+    assert_allclose(still.force_resolution, DEFAULT_FORCE_TOL * weight, rtol=1e-9)
+    assert_allclose(still.moment_resolution, 0.0, atol=1e-9)
+    with pytest.raises(JumpLabError, match="truncation"):
+        check_physics(standing(rig), truncation="yes")
+
+
+def test_the_moment_truncation_error_matches_richardson():
+    # 2D, the standing body rocked about the pelvis, theta = A sin(w t): about its CoM
+    # L = I theta' with the locked inertia I, so the frames' dL/dt errs by its
+    # difference from I theta''
+    rig = jl.humanoid_2d()
+    n = 40
+    t = np.arange(n) / FPS
+    w, amp = 2 * np.pi * 2.5, 0.2
+    rep = check_physics(standing(rig, n, root_rotation=amp * np.sin(w * t)))
+    inertia = float(mm.locked_inertia(rig))
+    err = np.abs(rep.angular_momentum_rate + inertia * amp * w * w * np.sin(w * t))
+    sel = np.zeros(n, bool)
+    sel[2:-2] = np.abs(np.sin(w * t[2:-2])) > 0.3
+    assert_allclose(rep.moment_resolution[sel], err[sel], rtol=0.02)
+    assert rep.moment_resolution.max() > 1.0   # N m
+
+
 def test_a_yaw_spin_up_needs_a_free_moment():
     rig = jl.humanoid_3d()
     n, alpha = 30, 2.0

@@ -64,7 +64,7 @@ def test_physics_check_whole_jump(jump):
     assert rep.ok, rep.summary()
     # and not only by the force resolution's grace: judged as the frames read, the frames
     # that fail are light (a foot leaving the ground, a bounce)
-    exact = jl.check_physics(jump.motion, mu=DEFAULT_FRICTION, force_tol=0.0)
+    exact = jl.check_physics(jump.motion, mu=DEFAULT_FRICTION, force_tol=0.0, truncation=False)
     for name in exact.failed:
         assert name in ("friction_within_cone", "cop_inside_support"), exact.summary()
         assert exact.vertical_force_bw[exact.results[name].frame] < 0.5, exact.summary()

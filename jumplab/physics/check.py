@@ -63,6 +63,21 @@ differ where the segments turn fast. That error is absolute: at a load of 0.1 bo
 and the CoP by decimetres, so the friction and CoP checks take it into account. At a load
 of a body weight it moves them by 1-2 % and 1-2 cm.
 
+**The frames' truncation error** (``truncation=True``, the default). A second difference
+is the force's average over its stencil only as far as the frames' CoM and momenta are
+exact; a momentum from a mean pose and differenced angles is not, and where the load changes
+within a frame or two (a violent takeoff) its error moves the CoP by more than the
+support's size. Richardson's rule estimates it from the frames alone: a second-order
+difference over ``2 dt`` (frames ``i−2, i, i+2``) errs four times as much as the one over
+``dt``, so a third of their gap is the narrow one's error. That gap, for the force
+``M (c''_{2dt} − c''_{dt}) / 3`` and for ``dL/dt`` from momenta halfway between frames
+``i`` and ``i+2``, joins the resolution of each frame's force (``δ``) and moment, so the
+friction and CoP checks do not fail a frame the frames cannot resolve. On a smooth motion
+it is tiny (a standing body: 0); at a simulated 2D takeoff whose load fell from 6.7 to 0.3
+body weights in three frames it was 0.31 body weights and 10 N m, where the frames' CoP lay
+16 cm from the engine's (0.24 m against 0.08 m, with the toe at 0.12 m). ``truncation=False``
+judges with ``force_tol`` alone.
+
 Finite differences blur a contact change over the frame whose stencil straddles it; the
 flight checks skip ``boundary = 2`` frames on each side of a change: that one, and one more
 for contact flags that lag the true takeoff or touchdown by a frame (an engine's contact
@@ -204,13 +219,14 @@ class PhysicsReport:
         ``|F_t| / F_y`` (NaN where not loaded).
     friction_least : ndarray, shape (n,)
         ``(|F_t| − δ)⁺ / (F_y + δ)``, the least ratio of a force within the resolution
-        ``δ = force_tol · M g`` of the frames' one: what the friction check judges (NaN where
-        not loaded).
+        ``δ`` (:attr:`force_resolution`) of the frames' one: what the friction check judges
+        (NaN where not loaded).
     cop_margin : ndarray, shape (n,)
         Signed distance of the CoP inside the support polygon, m (negative outside; NaN
         where not loaded).
     cop_reach : ndarray, shape (n,)
-        How far a force error of ``δ`` can move the CoP, m: the CoP check holds
+        How far a force error of ``δ`` and a moment error of :attr:`moment_resolution` can
+        move the CoP, m: the CoP check holds
         ``cop_margin + cop_reach ≥ −cop_tol`` (NaN where not loaded).
     support : ndarray, shape (n, 2)
         2D: the support interval ``[x_low, x_high]``; 3D: the polygon's extent along x
@@ -231,6 +247,11 @@ class PhysicsReport:
         Body mass (kg), weight ``M g`` (N), gravity (m/s²) and the limits used.
     momentum_tol : float
         The angular-momentum tolerance, kg m²/s.
+    force_resolution : ndarray, shape (n,)
+        ``δ`` per frame, N: ``force_tol · M g`` plus, with ``truncation``, the frame's force
+        truncation error (module notes).
+    moment_resolution : ndarray, shape (n,)
+        The same for ``dL/dt``, N m (0 without ``truncation``).
     results : dict of str to CheckResult
         Each check's verdict (:data:`CHECKS` order).
     dim : int
@@ -263,6 +284,8 @@ class PhysicsReport:
     cop_tol: float
     force_tol: float
     momentum_tol: float
+    force_resolution: np.ndarray
+    moment_resolution: np.ndarray
     results: dict[str, CheckResult] = field(default_factory=dict)
     dim: int = 2
 
@@ -486,6 +509,7 @@ def check_physics(
     contact_tol: float = 0.02,
     boundary: int = DEFAULT_BOUNDARY,
     force_tol: float = DEFAULT_FORCE_TOL,
+    truncation: bool = True,
 ) -> PhysicsReport:
     """Judge whether a motion could happen, by Newton-Euler from its frames.
 
@@ -515,7 +539,12 @@ def check_physics(
     force_tol : float
         Resolution of the frames' ground force, of body weight (>= 0, default
         :data:`DEFAULT_FORCE_TOL`; module notes): the friction and CoP checks judge the
-        force within it. 0 judges the frames' force as it is.
+        force within it.
+    truncation : bool
+        Add each frame's truncation error to the resolution of its force and moment (default
+        True; module notes): where the load changes within a few frames, the frames cannot
+        tell the CoP to a centimetre. False, with ``force_tol=0``, judges the frames' force
+        and moment as they are.
 
     Returns
     -------
@@ -552,6 +581,8 @@ def check_physics(
         raise JumpLabError(f"boundary must be an integer number of frames >= 0, got "
                            f"{boundary!r}")
     boundary = int(boundary)
+    if not isinstance(truncation, (bool, np.bool_)):
+        raise JumpLabError(f"truncation must be True or False, got {truncation!r}")
 
     rig = motion.rig
     dim = rig.dim
@@ -583,6 +614,21 @@ def check_physics(
     rate[1:-1] = (half[1:] - half[:-1]) / dt
     rate[0], rate[-1] = rate[1], rate[-2]
 
+    # the resolution of each frame's force and moment: force_tol, plus (with truncation) the
+    # differences' own truncation error by Richardson's rule: a second-order difference over
+    # 2 dt (frames i-2, i, i+2) errs four times as much as over dt, so a third of their gap
+    # is the narrow one's error
+    delta = np.full(n, force_tol * weight)
+    moment_res = np.zeros(n)
+    if truncation and n >= 5:
+        wide = (com[4:] - 2.0 * com[2:-2] + com[:-4]) / (4.0 * dt * dt)
+        delta[2:-2] += mass * np.linalg.norm(wide - acc[2:-2], axis=-1) / 3.0
+        half2 = np.asarray(_momentum.motion_midpoint_momentum(motion, 2).angular, dtype=float)
+        gap = (half2[2:] - half2[:-2]) / (2.0 * dt) - rate[2:-2]
+        moment_res[2:-2] = (np.abs(gap) if dim == 2 else np.linalg.norm(gap, axis=-1)) / 3.0
+        for arr in (delta, moment_res):
+            arr[:2], arr[-2:] = arr[2], arr[-3]
+
     on_ground = np.asarray(motion.on_ground, dtype=bool)
     loaded = on_ground & (force[:, 1] > tol * weight)
 
@@ -596,7 +642,6 @@ def check_physics(
     least = np.full(n, np.nan)
     margin = np.full(n, np.nan)
     reach = np.full(n, np.nan)
-    delta = force_tol * weight
     if cp.shape[1] == 0:
         if loaded.any():
             raise JumpLabError(
@@ -629,14 +674,15 @@ def check_physics(
             f = force[li]
             c = com[li]
             ry = ground[li] - c[:, 1]
+            d, e = delta[li], moment_res[li]
             p = np.empty((li.size, dim))
             p[:, 1] = ground[li]
             if dim == 2:
                 p[:, 0] = c[:, 0] + (rate[li] + ry * f[:, 0]) / f[:, 1]
                 tangential = np.abs(f[:, 0])
-                # p_x - c_x = (dL/dt + r_y F_x) / F_y moves by r_y dF_x / F_y and
-                # -(p_x - c_x) dF_y / F_y
-                reach[li] = (np.abs(ry) + np.abs(p[:, 0] - c[:, 0])) * delta / f[:, 1]
+                # p_x - c_x = (dL/dt + r_y F_x) / F_y moves by r_y dF_x / F_y,
+                # -(p_x - c_x) dF_y / F_y and d(dL/dt) / F_y
+                reach[li] = ((np.abs(ry) + np.abs(p[:, 0] - c[:, 0])) * d + e) / f[:, 1]
             else:
                 m = rate[li]
                 rx = (m[:, 2] + ry * f[:, 0]) / f[:, 1]
@@ -645,11 +691,11 @@ def check_physics(
                 p[:, 2] = c[:, 2] + rz
                 free[li] = m[:, 1] - (rz * f[:, 0] - rx * f[:, 2])
                 tangential = np.hypot(f[:, 0], f[:, 2])
-                reach[li] = np.hypot(np.abs(ry) + np.abs(rx), np.abs(ry) + np.abs(rz)) \
-                    * delta / f[:, 1]
+                reach[li] = np.hypot((np.abs(ry) + np.abs(rx)) * d + e,
+                                     (np.abs(ry) + np.abs(rz)) * d + e) / f[:, 1]
             cop[li] = p
             ratio[li] = tangential / f[:, 1]
-            least[li] = np.maximum(tangential - delta, 0.0) / (f[:, 1] + delta)
+            least[li] = np.maximum(tangential - d, 0.0) / (f[:, 1] + d)
             loaded_poly = poly[np.searchsorted(idx, li)]
             margin[li] = _polygon_margin(loaded_poly, p)
 
@@ -710,6 +756,8 @@ def check_physics(
         cop_tol=cop_tol,
         force_tol=force_tol,
         momentum_tol=momentum_tol,
+        force_resolution=delta,
+        moment_resolution=moment_res,
         results=results,
         dim=dim,
     )

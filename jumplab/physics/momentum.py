@@ -726,7 +726,7 @@ def motion_momentum(motion: Any) -> Momentum:
     return Momentum(*_momenta(rig, c, dc, rot, om))
 
 
-def motion_midpoint_momentum(motion: Any) -> Momentum:
+def motion_midpoint_momentum(motion: Any, stride: int = 1) -> Momentum:
     """Momenta halfway between neighbouring frames, ``t_{i+½} = (t_i + t_{i+1}) / 2``.
 
     The pose at ``i+½`` is the mean of the two frames' (angles, root position; the 2D root
@@ -740,12 +740,17 @@ def motion_midpoint_momentum(motion: Any) -> Momentum:
     ----------
     motion : Motion
         At least 3 frames.
+    stride : int
+        Pair frames ``i`` and ``i + stride`` instead (>= 1, default 1): the momenta at
+        ``(t_i + t_{i+stride}) / 2`` with velocities over ``stride · dt``, ``n − stride``
+        rows (:func:`jumplab.check_physics` compares stride 2 with stride 1 to estimate the
+        differences' truncation error).
 
     Returns
     -------
     Momentum
-        ``com``, ``com_velocity``, ``linear`` ``(n − 1, dim)``; ``angular`` ``(n − 1,)`` in 2D,
-        ``(n − 1, 3)`` in 3D.
+        ``com``, ``com_velocity``, ``linear`` ``(n − stride, dim)``; ``angular``
+        ``(n − stride,)`` in 2D, ``(n − stride, 3)`` in 3D.
 
     >>> import jumplab as jl
     >>> from jumplab.motion import Motion
@@ -761,20 +766,25 @@ def motion_midpoint_momentum(motion: Any) -> Momentum:
     ((3, 3), True)
     """
     _frames(motion)
+    if isinstance(stride, bool) or not isinstance(stride, (int, np.integer)) or stride < 1 \
+            or stride >= motion.n_frames:
+        raise JumpLabError(f"stride must be an integer from 1 to {motion.n_frames - 1} (the "
+                           f"motion's frames less one), got {stride!r}")
     rig = motion.rig
-    dt = 1.0 / motion.fps
+    k = int(stride)
+    dt = k / motion.fps
     q = np.asarray(motion.angles, dtype=float)
     rp = np.asarray(motion.root_position, dtype=float)
     rr = np.asarray(motion.root_rotation, dtype=float)
-    qm, qd = 0.5 * (q[1:] + q[:-1]), (q[1:] - q[:-1]) / dt
-    rpm, vr = 0.5 * (rp[1:] + rp[:-1]), (rp[1:] - rp[:-1]) / dt
+    qm, qd = 0.5 * (q[k:] + q[:-k]), (q[k:] - q[:-k]) / dt
+    rpm, vr = 0.5 * (rp[k:] + rp[:-k]), (rp[k:] - rp[:-k]) / dt
     if rig.dim == 2:
         a = np.unwrap(rr)
-        rrm, wr = 0.5 * (a[1:] + a[:-1]), (a[1:] - a[:-1]) / dt
+        rrm, wr = 0.5 * (a[k:] + a[:-k]), (a[k:] - a[:-k]) / dt
     else:
         rm = rotvec_to_matrix(rr)
-        step = _rotation_log(np.einsum("nij,nkj->nik", rm[1:], rm[:-1]))   # world frame
+        step = _rotation_log(np.einsum("nij,nkj->nik", rm[k:], rm[:-k]))   # world frame
         wr = step / dt
-        rrm = np.einsum("nij,njk->nik", rotvec_to_matrix(0.5 * step), rm[:-1])
+        rrm = np.einsum("nij,njk->nik", rotvec_to_matrix(0.5 * step), rm[:-k])
     c, dc, rot, om, _, _ = _flat_kinematics(rig, qm, rpm, rrm, qd, vr, wr)
     return Momentum(*_momenta(rig, c, dc, rot, om))

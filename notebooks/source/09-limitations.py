@@ -348,13 +348,15 @@ for m, r in reports.items():
     jump_L = float(r.momentum_jumps[near][0])
     gaps[m] = {"push": np.nanmin(fy[push]), "crouch": np.nanmin(fy[crouch]),
                "friction": np.nanmax(r.friction_ratio), "cop": r.cop_outside_fraction,
-               "cop_worst": r.results["cop_inside_support"].worst, "dL": jump_L,
+               "cop_worst": r.results["cop_inside_support"].worst,
+               "cop_read": -np.nanmin(r.cop_margin[r.loaded]), "dL": jump_L,
                "dL_limit": r.results["angular_momentum_constant_in_flight"].limit}
 labels = (("least F_y in the crouch (body weights)", "crouch", "{:.2f}", "≥ 0"),
           ("least F_y in the push (body weights)", "push", "{:.2f}", "≥ 0"),
           ("largest friction ratio |F_x| / F_y", "friction", "{:.1f}", "≤ 0.8"),
           ("loaded frames with the CoP off the feet", "cop", "{:.0%}", "0 %"),
-          ("farthest CoP off the feet (m)", "cop_worst", "{:.2f}", "≤ 0.05"),
+          ("farthest CoP off the feet, as read (m)", "cop_read", "{:.1f}", "≤ 0.05"),
+          ("the same beyond the frames' resolution (m)", "cop_worst", "{:.2f}", "≤ 0.05"),
           ("jump of L across takeoff (kg m²/s)", "dL", "{:+.1f}", "≈ 0"))
 for text, key, fmt, want in labels:
     rows.append(f"| {text} | {fmt.format(gaps['torque'][key])} | "
@@ -369,6 +371,10 @@ for m, r in reports.items():
     assert gaps[m]["crouch"] < 0, (
         f"the {m} plan's crouch should start faster than free fall (the ground would pull)")
     assert gaps[m]["push"] > 0, f"the {m} plan's push should press on the ground"
+    assert 0.15 < gaps[m]["cop"] < 0.3 and gaps[m]["cop_worst"] > 0.5 \
+        and gaps[m]["cop_read"] > 2, (
+        f"the {m} plan's CoP should lie off the feet on a fifth to a quarter of the loaded "
+        f"frames, metres off as read, half a metre or more beyond the frames' resolution")
     assert abs(gaps[m]["dL"]) > gaps[m]["dL_limit"], (
         f"the {m} plan's angular momentum should jump at takeoff by more than the tolerance")
 
@@ -385,8 +391,12 @@ plt.show()
 # fall: its first frames need a *negative* vertical force, the ground pulling the feet. In
 # the push the ground pushes (F_y of a body weight and more), but on some loaded frames the
 # force tilts further than friction could hold (a ratio above μ = 0.8), and the centre of
-# pressure it needs lies off the feet on about a quarter of the loaded frames (metres off
-# where the load is light): the crouch and the push tilt and turn the body in ways only a
+# pressure it needs lies off the feet on a fifth to a quarter of the loaded frames. As the
+# frames read it, it lies metres off where the load is light. There a frame's force and
+# moment are least certain: the check widens each frame's tolerance by its truncation
+# error, estimated from the frames themselves (Richardson's rule: a third of the gap between
+# the second difference over 2 dt and over dt). Even so the CoP lies half a metre or more
+# off the feet: the crouch and the push tilt and turn the body in ways only a
 # hand from outside could. The last row is the biggest gap: the push leaves the body with
 # one angular momentum, the flight flies with another. The next section says where that
 # comes from.

@@ -65,7 +65,7 @@ def speed_rows(repeat: int) -> list[list[object]]:
     import mujoco
     from mujoco import rollout
 
-    from jumplab.physics.simulation import _interp_matrix, simulate
+    from jumplab.physics.simulation import interp_weights, simulate
 
     rows: list[list[object]] = []
     for dim, make, target in ((2, jl.humanoid_2d, (1.0, 0.0)),
@@ -82,7 +82,7 @@ def speed_rows(repeat: int) -> list[list[object]]:
         mujoco.mj_getState(em.model, data, state0, spec)
         # the same control sequence simulate runs: the planned angles and rates per step
         step_t = m.times[i0] + sim.timestep * np.arange(n)
-        i, w = _interp_matrix(m.times, step_t)
+        i, w = interp_weights(m.times, step_t)
         ref = m.angles[i] * (1.0 - w)[:, None] + m.angles[i + 1] * w[:, None]
         rate = (np.diff(m.angles, axis=0) / np.diff(m.times)[:, None])[
             np.minimum(i, m.n_frames - 2)]

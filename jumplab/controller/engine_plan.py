@@ -123,6 +123,8 @@ LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6,
 STEP_STANCES = (0.0, 0.5, 1.0)
 STEP_CANDIDATES = tuple((d, lean, 0.15, a, s) for d in (0.12, 0.25) for lean in (-0.3, 0.0)
                         for a in (0.4, 0.7) for s in STEP_STANCES)
+#: The rigs' dimensions that try the recovery steps.
+STEP_DIMS = (2,)
 #: The recovery step: delay after the touchdown, duration of the swing (s), knee lift at
 #: mid-swing (rad) and the default share of the step's hip flexion the stance hip extends.
 STEP_DELAY = 0.03
@@ -170,8 +172,10 @@ PITCH_WEIGHT = 1.0
 FEEDBACK_HORIZON = 0.5
 FEEDBACK_CHUNK = 0.1
 FEEDBACK_UNTIL = 0.8
-#: The feedback's candidate steps of the set-point offsets of the ankles, knees, hips and
-#: spine, rad: each round tries the current offsets and each one moved by ± its step.
+#: The joints whose flexion set points the feedback offsets (both sides; ``"spine"`` the
+#: spine's one) and its candidate steps of those offsets, rad: each round tries the current
+#: offsets and each one moved by ± its step.
+FEEDBACK_JOINTS = ("ankle", "knee", "hip", "spine")
 FEEDBACK_STEPS = (0.1, 0.15, 0.15, 0.15)
 #: Time over which a round's new offsets blend in, s.
 FEEDBACK_BLEND = 0.03
@@ -289,9 +293,9 @@ class EngineLanding:
         Largest vertical ground force after touchdown in the jump's run, body weights.
     feedback_rounds : int
         Rounds of the landing's feedback (:func:`_landing_feedback`).
-    offsets : ndarray, shape (4,)
-        The set-point offsets of the ankles, knees, hips and spine the feedback ended with,
-        rad.
+    offsets : ndarray, shape (len(FEEDBACK_JOINTS),)
+        The set-point offsets of the :data:`FEEDBACK_JOINTS` (ankles, knees, hips, spine)
+        the feedback ended with, rad.
     step : float
         Hip flexion of the recovery step the landing took (rad; 0: none, negative: back),
         see :func:`_step_offsets`.
@@ -877,7 +881,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     cands = tuple(c + (0.0, 0.0) for c in LANDING_CANDIDATES)
     angles, fell, margin, speed = simulate(cands)
     ok = ~fell & (margin > 0)
-    if not ok.any() and STEP_CANDIDATES and rig.dim == 2:
+    if not ok.any() and STEP_CANDIDATES and rig.dim in STEP_DIMS:
         more = simulate(STEP_CANDIDATES)
         cands = cands + STEP_CANDIDATES
         angles, fell, margin, speed = (np.concatenate([a, b]) for a, b in
@@ -964,18 +968,21 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
     offsets, and its first chunk is the landing's. What the body does decides the next
     offsets: it is feedback through the engine's own prediction (a receding horizon).
 
-    Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets (4,))."""
+    Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets
+    (len(FEEDBACK_JOINTS),))."""
     rig = model.rig
-    dofs = [et.flexion_dofs(rig, k) for k in ("ankle", "knee", "hip")]
-    dofs.append([rig.dof_names.index("spine.flex")] if "spine.flex" in rig.dof_names else [])
+    dofs = [et.flexion_dofs(rig, k) if k != "spine" else
+            [rig.dof_names.index("spine.flex")] if "spine.flex" in rig.dof_names else []
+            for k in FEEDBACK_JOINTS]
     dt = runner.dt
     n = times.shape[0]
     n_h = max(int(round(FEEDBACK_HORIZON / dt)), 2)
     n_c = max(int(round(FEEDBACK_CHUNK / dt)), 1)
     k_until = k_td + int(round(FEEDBACK_UNTIL / dt))
     steps = np.asarray(FEEDBACK_STEPS, float)
-    moves = [np.zeros(4)] + [sgn * steps[i] * np.eye(4)[i] for i in range(4) for sgn in (-1, 1)]
-    offsets = np.zeros(4)
+    m = len(dofs)
+    moves = [np.zeros(m)] + [sgn * steps[i] * np.eye(m)[i] for i in range(m) for sgn in (-1, 1)]
+    offsets = np.zeros(m)
     k, state = k_td, state_td
     kept, rounds = [], 0
 
@@ -1087,10 +1094,10 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
         recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times,
                                                          ref)
         landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
-        sim = sim_mod._run(rig, _turned_rest(rig, yaw), t0=0.0,
-                           duration=(n_frames - 1) / fps, fps=fps, control="track",
-                           reference=(times, ref), target=tgt_world, g=g, jump=None,
-                           options={}, controls_from=(k_td, recorded))
+        sim = sim_mod.run_engine(rig, _turned_rest(rig, yaw), t0=0.0,
+                                 duration=(n_frames - 1) / fps, fps=fps, control="track",
+                                 reference=(times, ref), target=tgt_world, g=g, jump=None,
+                                 options={}, controls_from=(k_td, recorded))
         runs_of.append((not sim.balanced or sim.fell, bool(sim.fell), len(runs_of), sim,
                         landed))
         if sim.balanced and not sim.fell:

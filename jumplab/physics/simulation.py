@@ -95,6 +95,8 @@ __all__ = [
     "Simulation",
     "simulate",
     "drop",
+    "run_engine",
+    "interp_weights",
     "balance_centroid",
 ]
 
@@ -341,8 +343,16 @@ def _data(model):
     return mujoco.MjData(model)
 
 
-def _interp_matrix(src: np.ndarray, dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Left indices and weights for linear interpolation of samples at ``src`` onto ``dst``."""
+def interp_weights(src: np.ndarray, dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Left indices ``i`` (m,) and weights ``w`` (m,) that interpolate samples at the
+    increasing times ``src`` (n,) linearly onto ``dst`` (m,): ``y(dst) = (1 − w) y[i] +
+    w y[i + 1]``, held at the ends (how :func:`simulate` spreads a plan's frames over the
+    engine's steps).
+
+    >>> i, w = interp_weights(np.array([0.0, 1.0, 2.0]), np.array([0.25, 1.5, 3.0]))
+    >>> i.tolist(), w.tolist()
+    ([0, 1, 1], [0.25, 0.5, 1.0])
+    """
     i = np.clip(np.searchsorted(src, dst, side="right") - 1, 0, len(src) - 2)
     w = np.clip((dst - src[i]) / (src[i + 1] - src[i]), 0.0, 1.0)
     return i, w
@@ -483,11 +493,11 @@ def simulate(jump, *, control: Control = "track", fps: float | None = None,
     if duration is None:
         duration = float(motion.times[-1]) - t0
     pose = (motion.angles[i0], motion.root_position[i0], motion.root_rotation[i0])
-    return _run(motion.rig, pose, t0=t0, duration=duration,
-                fps=float(motion.fps if fps is None else fps), control=control,
-                reference=(motion.times, motion.angles) if control == "track" else None,
-                target=np.asarray(jump.target, float), g=_gravity(jump), jump=jump,
-                options=options)
+    return run_engine(motion.rig, pose, t0=t0, duration=duration,
+                      fps=float(motion.fps if fps is None else fps), control=control,
+                      reference=(motion.times, motion.angles) if control == "track" else None,
+                      target=np.asarray(jump.target, float), g=_gravity(jump), jump=jump,
+                      options=options)
 
 
 def drop(rig, *, height: float = 0.05, duration: float = 1.0, fps: float = 60.0,
@@ -524,9 +534,9 @@ def drop(rig, *, height: float = 0.05, duration: float = 1.0, fps: float = 60.0,
     root = root.copy()
     root[1] += height
     start = balance_centroid(rig, angles, root, rot)
-    return _run(rig, (angles, root, rot), t0=0.0, duration=float(duration), fps=float(fps),
-                control="track", reference=None, target=start, g=float(g), jump=None,
-                options=options)
+    return run_engine(rig, (angles, root, rot), t0=0.0, duration=float(duration),
+                      fps=float(fps), control="track", reference=None, target=start,
+                      g=float(g), jump=None, options=options)
 
 
 def balance_centroid(rig, angles, root_position, root_rotation) -> np.ndarray:
@@ -542,11 +552,17 @@ def balance_centroid(rig, angles, root_position, root_rotation) -> np.ndarray:
     return out
 
 
-def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, reference,
-         target: np.ndarray, g: float, jump, options: dict,
-         controls_from: tuple | None = None) -> Simulation:
-    """The engine run behind :func:`simulate` and :func:`drop`: from ``pose`` at rest, PD on
-    ``reference = (times, angles)`` (None: hold the start pose) or the springs alone;
+def run_engine(rig, pose, *, t0: float, duration: float, fps: float, control: str,
+               reference, target: np.ndarray, g: float, jump, options: dict,
+               controls_from: tuple | None = None) -> Simulation:
+    """The engine run behind :func:`simulate`, :func:`drop` and the physics method's jump.
+
+    From ``pose = (angles (n_dof,), root_position (dim,), root_rotation)`` at rest at time
+    ``t0`` (s), for ``duration`` s, frames at ``fps``: PD on ``reference = (times (k,),
+    angles (k, n_dof))`` (None: hold the start pose) with ``control="track"``, or the
+    springs alone with ``"springs"``; ``target`` (dim,) is what ``landing_error`` measures
+    against, ``jump`` the plan recorded in the result (or None), ``options`` the engine's
+    (:class:`jumplab.physics.mjcf.EngineOptions`, plus ``timestep``).
     ``controls_from = (k, controls (m, nu))`` replaces the actuator controls of steps k to
     k + m by a controller's record (the physics method's landing feedback), replayed."""
     from .. import balance
@@ -593,7 +609,7 @@ def _run(rig, pose, *, t0: float, duration: float, fps: float, control: str, ref
     step_t = t0 + dt * np.arange(n_steps)
     if reference is not None:
         src, ang = (np.asarray(a, dtype=float) for a in reference)
-        i, w = _interp_matrix(src, step_t)
+        i, w = interp_weights(src, step_t)
         ref = ang[i] * (1.0 - w)[:, None] + ang[i + 1] * w[:, None]
         rate = np.diff(ang, axis=0) / np.diff(src)[:, None]
         rate_step = rate[np.minimum(i, len(rate) - 1)]

@@ -157,7 +157,7 @@ class LegSpringPanel(Panel):
         self.ax_t.axhline(1.0, color="0.5", lw=0.6)
         self.ax_t.set_xlabel("time after touchdown (ms)")
         self.ax_t.set_ylabel("ground force (body weights)")
-        self.ax_t.legend(fontsize=8, loc="upper right")
+        self.ax_t.legend(fontsize=8, loc="lower right")
         self.depths = np.geomspace(0.005, 0.6, 200)
         (self.formula,) = self.ax_d.plot([], [], color="C1",
                                          label="mean force 1 + v²/(2 g d)")
@@ -177,7 +177,9 @@ class LegSpringPanel(Panel):
         self.ax_d.set_xlim(self.depths[0], self.depths[-1])
         self.ax_d.set_xlabel("crouch depth d (m)")
         self.ax_d.set_ylabel("ground force (body weights)")
-        self.ax_d.legend(fontsize=8, loc="upper right")
+        # beside the axes: the engine's peaks lie high at a shallow depth, where a legend
+        # inside would hide them
+        self.ax_d.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
         self._weight = weight
 
     def compute(self, stiffness: float, speed: float) -> dict[str, Any]:

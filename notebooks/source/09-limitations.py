@@ -353,7 +353,7 @@ for m, r in reports.items():
                "dL_limit": r.results["angular_momentum_constant_in_flight"].limit}
 labels = (("least F_y in the crouch (body weights)", "crouch", "{:.2f}", "≥ 0"),
           ("least F_y in the push (body weights)", "push", "{:.2f}", "≥ 0"),
-          ("largest friction ratio |F_x| / F_y", "friction", "{:.1f}", "≤ 0.8"),
+          ("largest friction ratio \\|F_x\\| / F_y", "friction", "{:.1f}", "≤ 0.8"),
           ("loaded frames with the CoP off the feet", "cop", "{:.0%}", "0 %"),
           ("farthest CoP off the feet, as read (m)", "cop_read", "{:.1f}", "≤ 0.05"),
           ("the same beyond the frames' resolution (m)", "cop_worst", "{:.2f}", "≤ 0.05"),

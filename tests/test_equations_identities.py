@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -133,6 +133,8 @@ def test_least_speed_air_time_is_stationary_minimum(dim):
     dx=st.floats(-3, 3), dy=st.floats(-1.5, 1.5), dz=st.floats(-2, 2),
     factor=st.floats(0.3, 3.0),
 )
+# a drop almost straight down: |Δ| + Δy cancels unless written h² / (|Δ| − Δy)
+@example(dx=1.192092896e-07, dy=-0.75, dz=0.0, factor=2.0)
 def test_least_speed_beats_any_other_air_time(dx, dy, dz, factor):
     target = np.array([dx, dy, dz])
     if np.linalg.norm(target) < 1e-3 or abs(factor - 1) < 1e-6:

@@ -398,7 +398,20 @@ def min_takeoff_speed(x0: ArrayLike, x: ArrayLike, g: ArrayLike = 9.81) -> np.nd
     --------
     >>> float(min_takeoff_speed([0.0, 0.0], [1.0, 0.0], g=9.0))   # flat: sqrt(g d)
     3.0
+
+    For a target below (Δy < 0), ``|Δ| + Δy`` cancels: a drop straight down by 0.75 m with
+    1e-7 m to the side leaves 1e-14 of two numbers near 0.75, and the float sum keeps one
+    digit. The same quantity as ``h² / (|Δ| − Δy)``, with ``h`` the horizontal distance, has
+    no cancellation, so the function uses that form below:
+
+    >>> v = float(min_takeoff_speed([0.0, 0.0], [1e-7, -0.75], g=10.0))
+    >>> round(float(v / np.sqrt(10.0 * 1e-14 / 1.5)), 12)   # h²/(|Δ| − Δy) = 1e-14/1.5
+    1.0
     """
     delta, norm = _delta_norm(x0, x)
     g = ck.positive("g", g, "m/s^2")
-    return np.sqrt(g * np.maximum(norm + delta[..., 1], 0.0))
+    dy = delta[..., 1]
+    h2 = np.sum(np.delete(delta, 1, axis=-1) ** 2, axis=-1)
+    below = dy < 0
+    rise = np.where(below, h2 / np.where(below, norm - dy, 1.0), norm + dy)
+    return np.sqrt(g * np.maximum(rise, 0.0))

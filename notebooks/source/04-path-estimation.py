@@ -145,6 +145,31 @@ assert sp.simplify(least.subs(D, distance) - eq.min_takeoff_speed.expr.subs(pack
     "at t* the speed should be the package's |v0|² = g (|Δ| + Δy)")
 
 # %% [markdown]
+# One catch in floats: for a target below, $|\Delta| + \Delta_y$ is a difference of two
+# nearly equal numbers. A drop 0.75 m straight down with 0.1 µm to the side leaves about
+# $10^{-14}$ of two numbers near 0.75, and a float sum keeps only three digits of it. Multiplied
+# by $|\Delta| - \Delta_y$ the same quantity reads $\Delta_x^2 / (|\Delta| - \Delta_y)$, a
+# ratio with no cancellation, and that is the form the package uses below the takeoff point:
+
+# %%
+stable = Dx**2 / (D - Dy)
+assert sp.simplify((D + Dy - stable).subs(D, distance)) == 0, (
+    "|Δ| + Δy should equal Δx² / (|Δ| − Δy)")
+drop = np.array([1e-7, -0.75])
+norm = float(np.hypot(*drop))
+exact = sp.Rational(1, 10**7) ** 2 / (sp.sqrt(sp.Rational(1, 10**14) + sp.Rational(3, 4) ** 2)
+                                      + sp.Rational(3, 4))
+naive, ratio = norm + drop[1], drop[0] ** 2 / (norm - drop[1])
+print(f"|Δ| + Δy: exact {float(exact):.6e}, float sum {naive:.6e}, "
+      f"Δx²/(|Δ| − Δy) {ratio:.6e}")
+print(f"least speed: package {float(eq.min_takeoff_speed([0.0, 0.0], drop)):.6e} m/s, "
+      f"from the float sum {np.sqrt(9.81 * naive):.6e} m/s")
+assert abs(ratio / float(exact) - 1) < 1e-12 < abs(naive / float(exact) - 1), (
+    "the ratio should keep the digits the sum loses")
+assert np.isclose(float(eq.min_takeoff_speed([0.0, 0.0], drop)), np.sqrt(9.81 * float(exact)),
+                  rtol=1e-12), "the package should use the form without cancellation"
+
+# %% [markdown]
 # The package's steps, and its numbers for a target 1 m ahead and 0.5 m up:
 
 # %%

@@ -400,8 +400,8 @@ def min_takeoff_speed(x0: ArrayLike, x: ArrayLike, g: ArrayLike = 9.81) -> np.nd
     3.0
 
     For a target below (Δy < 0), ``|Δ| + Δy`` cancels: a drop straight down by 0.75 m with
-    1e-7 m to the side leaves 1e-14 of two numbers near 0.75, and the float sum keeps one
-    digit. The same quantity as ``h² / (|Δ| − Δy)``, with ``h`` the horizontal distance, has
+    1e-7 m to the side leaves 1e-14 of two numbers near 0.75, and the float sum keeps three
+    digits of it. The same quantity as ``h² / (|Δ| − Δy)``, with ``h`` the horizontal distance, has
     no cancellation, so the function uses that form below:
 
     >>> v = float(min_takeoff_speed([0.0, 0.0], [1e-7, -0.75], g=10.0))

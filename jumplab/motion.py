@@ -428,6 +428,33 @@ class Motion:
         """A copy with some fields replaced (validated again)."""
         return dataclasses.replace(self, **changes)
 
+    def turned(self, yaw: float) -> Motion:
+        """The same motion turned by ``yaw`` rad about +y through the origin (3D): every
+        position, velocity and orientation rotated, the joint angles as they are. The floor
+        and gravity do not change under the turn, so a turned physical motion is physical.
+
+        >>> import jumplab as jl
+        >>> m = jl.plan_jump(jl.humanoid_3d(), (0.4, 0.0, 0.0), method="torque").motion
+        >>> t = m.turned(np.pi / 2)
+        >>> bool(np.allclose(t.com[:, 2], -m.com[:, 0]) and np.allclose(t.angles, m.angles))
+        True
+        >>> bool(np.allclose(t.turned(-np.pi / 2).positions, m.positions))
+        True
+        """
+        if self.dim != 3:
+            raise JumpLabError(f"only a 3D motion turns about +y, this one is {self.dim}D")
+        from scipy.spatial.transform import Rotation
+
+        turn = Rotation.from_rotvec([0.0, float(yaw), 0.0])
+        r = turn.as_matrix()
+        return self.replace(
+            root_position=self.root_position @ r.T,
+            root_rotation=(turn * Rotation.from_rotvec(self.root_rotation)).as_rotvec(),
+            positions=self.positions @ r.T, rotations=r @ self.rotations,
+            com=self.com @ r.T, com_velocity=self.com_velocity @ r.T,
+            com_acceleration=self.com_acceleration @ r.T,
+            contact_points=self.contact_points @ r.T)
+
 
 @dataclass(frozen=True)
 class Clearance:

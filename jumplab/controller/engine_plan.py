@@ -385,19 +385,6 @@ def _air_inertia(model, air=None) -> float:
     return float(inertia if model.dim == 2 else inertia[2, 2])
 
 
-def _turned_rest(rig, yaw: float):
-    """The rig's rest pose (angles, root position, root rotation) turned by ``yaw`` about +y
-    through the origin (3D; the rest pose itself for yaw 0)."""
-    pose = rig.rest_pose()
-    if yaw == 0.0:
-        return pose
-    from scipy.spatial.transform import Rotation
-
-    q, rp, rr = pose
-    turn = Rotation.from_rotvec([0.0, yaw, 0.0])
-    return q, turn.apply(rp), (turn * Rotation.from_rotvec(rr)).as_rotvec()
-
-
 def _pitch(root_rotation) -> np.ndarray:
     """The pelvis's pitch, rad (about +z, backward positive), of root rotations: (...,) in 2D
     (the rotation itself) or rotation vectors (..., 3) in 3D (the elevation of the pelvis's
@@ -1094,10 +1081,14 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
         recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times,
                                                          ref)
         landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
-        sim = sim_mod.run_engine(rig, _turned_rest(rig, yaw), t0=0.0,
+        # run facing +x as the aim did, then turned: the push is violent enough that the
+        # rounding of a turned run alone moves its touchdown by centimetres
+        sim = sim_mod.run_engine(rig, rig.rest_pose(), t0=0.0,
                                  duration=(n_frames - 1) / fps, fps=fps, control="track",
-                                 reference=(times, ref), target=tgt_world, g=g, jump=None,
+                                 reference=(times, ref), target=tgt, g=g, jump=None,
                                  options={}, controls_from=(k_td, recorded))
+        if yaw != 0.0:
+            sim = sim.turned(yaw)
         runs_of.append((not sim.balanced or sim.fell, bool(sim.fell), len(runs_of), sim,
                         landed))
         if sim.balanced and not sim.fell:

@@ -74,6 +74,7 @@ True
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -227,6 +228,23 @@ class Simulation:
     n_steps: int
     timestep: float
     step_grf: np.ndarray
+
+    def turned(self, yaw: float) -> Simulation:
+        """The same run turned by ``yaw`` rad about +y through the origin (3D,
+        :meth:`jumplab.motion.Motion.turned`): its frames, ground forces, centre of pressure
+        and events rotated; the energies, the verdicts and the landing error as they are (the
+        floor and gravity do not change under the turn)."""
+        from scipy.spatial.transform import Rotation
+
+        r = Rotation.from_rotvec([0.0, float(yaw), 0.0]).as_matrix()
+
+        def turn(v):
+            return None if v is None else np.asarray(v, float) @ r.T
+
+        return dataclasses.replace(
+            self, motion=self.motion.turned(yaw), grf=turn(self.grf), cop=turn(self.cop),
+            takeoff_velocity=turn(self.takeoff_velocity), touchdown=turn(self.touchdown),
+            landing=turn(self.landing), step_grf=turn(self.step_grf))
 
     @property
     def takeoff_speed(self) -> float | None:

@@ -314,10 +314,26 @@ def test_3d_turned_jump_is_the_straight_jump_turned(rig3, jump3):
     ahead = jl.plan_jump(rig3, local, method="physics", n_samples=64)
     assert ahead.yaw == 0.0
     turned = ahead.motion.com @ yaw_matrix(jump3.yaw).T
-    np.testing.assert_allclose(jump3.motion.com, turned, atol=1e-6)
+    # the official run is made facing +x and turned (Simulation.turned), so the two agree
+    # to the rounding of the turn itself
+    np.testing.assert_allclose(jump3.motion.com, turned, atol=1e-9)
     np.testing.assert_allclose(jump3.landing, yaw_matrix(jump3.yaw) @ ahead.landing,
-                               atol=1e-6)
+                               atol=1e-9)
     assert jump3.balanced == ahead.balanced
+
+
+def test_3d_reported_landing_is_the_official_runs(jump3):
+    # the landing the jump reports is the aim's touchdown; the official run must come down
+    # there too (a run started turned once rounded its way to a touchdown 20 cm away)
+    from jumplab.physics.simulation import balance_centroid
+
+    m = jump3.motion
+    f = int(round(jump3.t_touchdown * m.fps))
+    cen = np.asarray(balance_centroid(m.rig, m.angles[f], m.root_position[f],
+                                      m.root_rotation[f]))
+    miss = cen - jump3.landing
+    miss[1] = 0.0
+    assert np.linalg.norm(miss) < 0.005, (cen, jump3.landing)
 
 
 def test_3d_sideways_target_needs_face_target(rig3):
@@ -358,3 +374,23 @@ def test_the_jumps_simulation_carries_the_jumps_events(jump):
     assert jump.thrust.residual >= 0.0 and np.isfinite(jump.thrust.residual)
     assert jump.thrust.corrections == sum(p == "takeoff aim" for p, _, _ in
                                           jump.thrust.aim_trace) - 1
+
+
+def test_3d_violent_push_official_run_lands_where_the_aim_did(rig3, monkeypatch):
+    # a target behind and to the right, whose push is violent: run turned from the start, the
+    # official run came down 19.7 cm from the aim's touchdown and fell; run facing +x and
+    # turned afterwards it comes down where the aim did
+    from jumplab.physics.simulation import balance_centroid
+
+    monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
+    monkeypatch.setattr(ep, "LANDING_TRIES", 1)
+    target = (-0.46596430967265307, 0.0, -0.20138906740116785)
+    jump = jl.plan_jump(rig3, target, method="physics", face_target=True)
+    m = jump.motion
+    f = int(round(jump.t_touchdown * m.fps))
+    cen = np.asarray(balance_centroid(rig3, m.angles[f], m.root_position[f],
+                                      m.root_rotation[f]))
+    miss = cen - jump.landing
+    miss[1] = 0.0
+    assert np.linalg.norm(miss) < 0.005, (cen, jump.landing)
+    assert not jump.options["simulation"].fell

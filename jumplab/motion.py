@@ -445,11 +445,12 @@ class Motion:
             raise JumpLabError(f"only a 3D motion turns about +y, this one is {self.dim}D")
         from scipy.spatial.transform import Rotation
 
-        turn = Rotation.from_rotvec([0.0, float(yaw), 0.0])
-        r = turn.as_matrix()
+        from .skeleton import axis_angle_matrix
+
+        r = axis_angle_matrix([0.0, 1.0, 0.0], float(yaw))
+        turned = Rotation.from_matrix(r) * Rotation.from_rotvec(self.root_rotation)
         return self.replace(
-            root_position=self.root_position @ r.T,
-            root_rotation=(turn * Rotation.from_rotvec(self.root_rotation)).as_rotvec(),
+            root_position=self.root_position @ r.T, root_rotation=turned.as_rotvec(),
             positions=self.positions @ r.T, rotations=r @ self.rotations,
             com=self.com @ r.T, com_velocity=self.com_velocity @ r.T,
             com_acceleration=self.com_acceleration @ r.T,

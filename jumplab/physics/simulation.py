@@ -234,9 +234,9 @@ class Simulation:
         :meth:`jumplab.motion.Motion.turned`): its frames, ground forces, centre of pressure
         and events rotated; the energies, the verdicts and the landing error as they are (the
         floor and gravity do not change under the turn)."""
-        from scipy.spatial.transform import Rotation
+        from ..skeleton import axis_angle_matrix
 
-        r = Rotation.from_rotvec([0.0, float(yaw), 0.0]).as_matrix()
+        r = axis_angle_matrix([0.0, 1.0, 0.0], float(yaw))
 
         def turn(v):
             return None if v is None else np.asarray(v, float) @ r.T

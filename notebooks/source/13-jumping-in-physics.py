@@ -52,6 +52,7 @@ from jumplab.controller import engine_plan as ep
 from jumplab.exercises import check
 from jumplab.physics.chain import HUMAN_VERTICAL_JUMP as people
 from jumplab.physics.mjcf import DEFAULT_FRICTION
+from jumplab.physics.simulation import balance_centroid
 from jumplab.stages import STAGE_COLOURS
 from jumplab.widgets.landing import SETTLE, landing_peak, push_peak
 
@@ -981,10 +982,13 @@ assert np.all(np.diff(t_planned) > 0), "the planned air time should grow with th
 # The same controller plans `humanoid_3d`. It jumps the way the character faces, +x, in its
 # sagittal plane: the crouch samples stay in that plane and every set point is the same for
 # the left and the right side, so the engine's run mirrors itself. A target off to the side
-# needs `face_target=True`: the plan is made facing +x, and the jump's engine run starts
-# from the rest pose turned about the vertical toward the target. Floor and gravity are the
-# same in every direction, so the turned run is the same jump. Without `face_target` a target
-# to the side is refused: the character does not jump sideways.
+# needs `face_target=True`: the plan is made facing +x, and so is the jump's engine run,
+# which is then turned about the vertical toward the target (`Simulation.turned`). Floor and
+# gravity are the same in every direction, so the turned run is the same jump. A run started
+# turned would be the same jump only up to rounding, and a violent push can amplify rounding
+# until the run comes down elsewhere than the aim's; made facing +x it is the aim's run (the
+# cell after the plan measures where its feet come down). Without `face_target` a target to
+# the side is refused: the character does not jump sideways.
 #
 # The first 3D plan also builds the 3D rig's engine model, its reach and its table of first
 # guesses; the time printed includes them.
@@ -1045,6 +1049,19 @@ ax_top.set_title("seen from above: a straight line to the target", fontsize=9)
 ax_top.legend(fontsize=8)
 plt.tight_layout()
 plt.show()
+
+# %% [markdown]
+# Where the engine's run put the feet at the touchdown frame, against the landing the aim
+# measured (and the jump reports):
+
+# %%
+f_td3 = int(round(jump3.t_touchdown * m3.fps))
+feet3 = np.asarray(balance_centroid(rig3, m3.angles[f_td3], m3.root_position[f_td3],
+                                    m3.root_rotation[f_td3]))
+gap3 = np.hypot(*(feet3 - jump3.landing)[[0, 2]])
+print(f"feet at the touchdown frame {np.round(feet3, 3)} m; the aim's landing "
+      f"{np.round(jump3.landing, 3)} m; apart {100 * gap3:.2f} cm")
+assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 
 # %% [markdown]
 # The 3D benchmark (`python -m benchmarks physics_method_3d`, 200 targets in every direction,

@@ -336,6 +336,23 @@ def test_3d_reported_landing_is_the_official_runs(jump3):
     assert np.linalg.norm(miss) < 0.005, (cen, jump3.landing)
 
 
+def test_3d_crouch_tries_are_distinct_crouches(rig3, jump3):
+    # the 3D samples come in mirror pairs (left and right of the support centroid), and the
+    # sagittal crouch puts both on the centroid's plane: a second try from the twin of the
+    # first would be the same deterministic jump again
+    from jumplab.controller.model import rig_model
+
+    win = jump3.windup
+    assert len(np.unique(win.samples[win.best], axis=0)) < len(win.best)   # twins among them
+    first = int(win.best[np.argmin(win.balance_error[win.best])])
+    win = win.replace(chosen=first, pelvis=win.samples[first].copy())
+    tries = ep._windup_tries(rig_model(rig3), win)
+    pelvis = np.array([t.pelvis for t in tries])
+    assert len(tries) == ep.WINDUP_TRIES
+    assert len(np.unique(pelvis, axis=0)) == len(tries), pelvis
+    np.testing.assert_array_equal(pelvis[0], win.samples[first])
+
+
 def test_3d_sideways_target_needs_face_target(rig3):
     with pytest.raises(jl.JumpLabError, match="face_target=True"):
         ep.plan_physics(rig3, (0.3, 0.0, 0.2))

@@ -500,15 +500,22 @@ def _choose_windup(model, path, n, seed, seg_share, share):
 
 def _windup_tries(model, win) -> list:
     """The crouches the jump tries, in order (:data:`WINDUP_TRIES` at most): the windup's
-    best-scored samples from the most balanced on, the first the seed's choice. A
-    :class:`~.windup.WindupResult` per crouch, ``chosen`` its sample (every best sample is
-    feasible: an infeasible one scores infinity and is never among them)."""
+    best-scored samples from the most balanced on, each pelvis position once (in 3D the
+    samples come in mirror pairs, which the sagittal crouch makes one), the first the seed's
+    choice. A :class:`~.windup.WindupResult` per crouch, ``chosen`` its sample (every best
+    sample is feasible: an infeasible one scores infinity and is never among them)."""
     from . import windup as wu
 
     order = win.best[np.argsort(win.balance_error[win.best], kind="stable")]
     out = [win]
-    for c in order[1:WINDUP_TRIES]:
+    seen = [win.pelvis]
+    for c in order:
         c = int(c)
+        if len(out) == WINDUP_TRIES:
+            break
+        if any(np.array_equal(win.samples[c], p) for p in seen):
+            continue
+        seen.append(win.samples[c])
         q, lean, _ = wu.balanced_pose(model, win.samples[c][None])
         lean_c = float(lean[0]) + et.EXTRA_LEAN
         out.append(win.replace(chosen=c, pelvis=win.samples[c].copy(), lean=lean_c,

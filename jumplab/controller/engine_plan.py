@@ -111,9 +111,9 @@ LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6,
 #: Landing candidates with a recovery step (:func:`_step_offsets`): crouch depth (m), trunk
 #: lean (rad), absorb time (s), the step's hip flexion (rad) and the share of it the stance
 #: hip extends (:data:`STEP_STANCES`). 2D only: a 3D body standing
-#: on one leg must also balance sideways, which the step does not plan (on 200 3D targets
-#: with steps, 40 % stepped and 7.5 % of those ended balanced; 30.5 % of all, against
-#: 39.5 % without).
+#: on one leg must also balance sideways, which the step does not plan (on the 200 3D
+#: targets with steps, 30 % stepped and 56.7 % of those ended balanced; 85 % of all, against
+#: 93.5 % without).
 #: The stance hip's shares of the step: 0 leaves the back hip's set point where it was, 0.5
 #: extends it half as far as the front hip flexes (the one share before), 1 as far. Which
 #: one stands differs from jump to jump: of the 11 benchmark jumps (2D) that ended
@@ -198,7 +198,9 @@ LANDING_TRIES = 3
 #: Crouches the jump tries at most (:func:`_windup_tries`): when the official run of one does
 #: not end standing balanced within :data:`TRY_ERROR` of the target, the thrust, the flight
 #: and the landing are aimed again from the next (the takeoff a crouch can give decides
-#: where the CoM comes down against the feet; the engine's outcome is what tells).
+#: where the CoM comes down against the feet; the engine's outcome is what tells). Each try
+#: is another crouch: in 3D, where the samples' mirror twins are one crouch, trying each once
+#: took the 200 3D targets from 91 to 93.5 % balanced (landing error p95 2.31 -> 1.08 cm).
 WINDUP_TRIES = 3
 #: Landing error (m) up to which a balanced jump ends the tries.
 TRY_ERROR = 0.03

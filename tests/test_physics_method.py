@@ -353,6 +353,25 @@ def test_3d_crouch_tries_are_distinct_crouches(rig3, jump3):
     np.testing.assert_array_equal(pelvis[0], win.samples[first])
 
 
+def test_the_steep_push_line_is_offered_to_the_dims_of_steep_dims(rig, rig3, monkeypatch):
+    # the command table holds push lines past the vertical (115 degrees); the first guess of
+    # a (nearly) vertical jump may take one only for the rigs of engine_aim.STEEP_DIMS (2D)
+    from jumplab.controller import engine_aim as ea
+
+    assert ea.STEEP_DIMS == (2,)
+    for r in (rig, rig3):
+        table = ea.command_table(r)
+        hop = np.zeros(r.dim)
+        hop[1] = 1.45                     # a short hop in place (the 0.3 s of SHORTEST_AIR)
+        forward = np.zeros(r.dim)
+        forward[:2] = (1.5, 2.5)
+        for dims in ((), (r.dim,)):
+            monkeypatch.setattr(ea, "STEEP_DIMS", dims)
+            assert table.guess(forward, 0.0)[3] < np.radians(90.0)
+            steep = table.guess(hop, 0.0)[3] >= np.radians(90.0)
+            assert steep == bool(dims), (r.dim, dims)
+
+
 def test_3d_sideways_target_needs_face_target(rig3):
     with pytest.raises(jl.JumpLabError, match="face_target=True"):
         ep.plan_physics(rig3, (0.3, 0.0, 0.2))

@@ -53,6 +53,11 @@ SPIN_WEIGHT = 0.02
 SPIN_TOLERANCE = 1.0
 #: Wanted horizontal takeoff speed (m/s) below which the aim may start from the steep push.
 BACKWARD_BELOW = 0.35
+#: The rigs' dimensions whose aim may start from the steep push (a line past the vertical).
+#: On the 31 of the 200 3D benchmark targets below :data:`BACKWARD_BELOW`, 24 stood with it
+#: offered and 27 without (their crouches tried 73 -> 64); on the 35 such 2D targets, 35
+#: stood either way, and the steep push planned faster (median 2.4 s against 3.7 s).
+STEEP_DIMS = (2,)
 #: A flight shorter than this (s) is a foot skipping during the push, not the takeoff. The
 #: shortest jump the method plans flies about 0.3 s; a push that rocks onto its heels can skip
 #: for 20-40 ms first (measured on a 0.7 m target, where the jump's "flight" was a 34 ms skip
@@ -307,7 +312,8 @@ class CommandTable:
         ``spin``; the speed command scaled by the ratio of the speeds."""
         want = np.asarray(want, float)
         ok = np.isfinite(self.spin)
-        if want[0] > BACKWARD_BELOW:       # a steep push line only for (nearly) vertical jumps
+        # a steep push line only for (nearly) vertical jumps, of the rigs of STEEP_DIMS
+        if want[0] > BACKWARD_BELOW or want.shape[0] not in STEEP_DIMS:
             ok &= self.commands[:, 3] < np.radians(90.0)
         v = self.velocity[ok]
         want = np.asarray(want, float)

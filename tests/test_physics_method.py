@@ -227,6 +227,51 @@ def test_a_jump_that_falls_from_its_crouch_tries_the_next(rig, monkeypatch):
     assert not once.balanced
 
 
+@pytest.mark.parametrize("overshoot", [ep.OVERSHOOT, 1e9])
+def test_a_correction_that_flies_far_worse_goes_back_toward_the_best(rig, monkeypatch,
+                                                                     overshoot):
+    # fake flights: the first misses by 0.1 m with the trunk pitched 0.15 rad (a spin
+    # correction follows), the second by 1 m; the third aim asks half the second's spin (back
+    # halfway toward the best flight's aim), not the second's correction again
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    backtracks = overshoot == ep.OVERSHOOT
+    monkeypatch.setattr(ep, "OVERSHOOT", overshoot)
+    model = rig_model(rig)
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    tgt = np.array([0.6, 0.0])
+    path, air, offset = ep._planned_path(model, tgt, None, None, 0.4, 9.81)
+    misses = iter([0.1, 1.0] + [0.5] * 5)
+    spins = []
+
+    def takeoff(runner, model, state0, times, crouch, tw, u, path_v, spin, seen, memo):
+        spins.append(spin)
+        return np.asarray(u, float), np.zeros(2), 0.0, 1, 1, []
+
+    def shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, *args, trace=None,
+              phase=""):
+        e = next(misses)
+        return [ep._Shot(cmds[0].copy(), 0.7, np.zeros(2), np.zeros(2), 1500,
+                         tgt + np.array([e, 0.0]), None, 0.15, e)]
+
+    monkeypatch.setattr(ep, "_aim_takeoff", takeoff)
+    monkeypatch.setattr(ep, "_shots", shots)
+    monkeypatch.setattr(ep, "_speed_secant", lambda *a, **k: (a[6], 0))
+    monkeypatch.setattr(ep, "_aim_flight", lambda *a, **k: (a[5], a[7], 0))
+    crouch = ea.Crouch(model.standing_pelvis.copy(), 0.0, float(ea.ALPHA))
+    times = np.arange(2500) * runner.dt
+    best, *_ = ep._aim_landing(runner, model, None, times, crouch, 0.4, np.ones(4), tgt, path,
+                               9.81, air, offset)
+    assert best.error == 0.1
+    assert spins[0] == ep.SPIN_START and ep.SPIN_RANGE[0] < spins[1] < -1.0, spins
+    if backtracks:
+        assert spins[2] == pytest.approx(0.5 * spins[1]), spins
+    else:                      # without the test: corrected from the 1 m miss, spin again
+        assert spins[2] == pytest.approx(spins[1]), spins
+
+
 def test_a_landing_that_does_not_stand_gives_way_to_the_next_of_the_ranking(rig, monkeypatch):
     # 0.35 m ahead, from the seed's crouch only: the landing the choice ranks first does not
     # stand once its feedback has run; the second, run the same way from the same touchdown,

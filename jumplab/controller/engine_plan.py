@@ -37,7 +37,9 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    capture_pose`: the feet land ahead of the CoM by the capture point of its speed); the
    engine turns the trunk by the conserved angular momentum. The whole flight is simulated;
    the miss moves the aim point and the touchdown pitch the spin, and the takeoff aim runs
-   again from its fit (at most :data:`CORRECTIONS` times); then one speed secant on the
+   again from its fit (at most :data:`CORRECTIONS` times; a correction whose flight is far
+   worse than the best one's, or does not fly, goes back toward the best's aim by
+   :data:`BACKTRACK` instead); then one speed secant on the
    simulated landing (:func:`_speed_secant`), and last the in-air correction
    (:func:`_aim_flight`): from the engine state where the legs start forward, shared by every
    candidate, touchdown poses with more or less hip flexion are simulated to touchdown (a
@@ -97,9 +99,15 @@ GROUND_TOLERANCE = 1e-3
 LANDING_TOLERANCE = 0.01
 #: Aim corrections on the simulated landing at most.
 CORRECTIONS = 3
-#: Share of a correction kept when it gives no takeoff or no flight (the aim point and the
-#: spin go back toward the best flight's by the rest): the correction had overshot.
+#: Share of a correction kept when it gives no takeoff or no flight, or a flight that scores
+#: worse than :data:`OVERSHOOT` times the best flight's score plus :data:`OVERSHOOT_BY` (m)
+#: (the aim point and the spin go back toward the best flight's by the rest): the correction
+#: had overshot. Without the score's test, a correction after a near miss with the trunk
+#: pitched could throw the next flight a metre off (3D benchmark target 87: misses 0.78,
+#: 0.003, 1.28 and 1.40 m), and the next correction started from that flight.
 BACKTRACK = 0.5
+OVERSHOOT = 2.0
+OVERSHOOT_BY = 0.05
 #: Time simulated after the touchdown, s (absorb, stand up and settle). At 1.0 s, 31 % of the
 #: benchmark's 200 jumps were neither balanced nor fallen (up, with the CoM outside the feet:
 #: still moving); at 1.5 s, 13.5 % (56.5 % balanced, 30 % fallen, 50.5 % balanced with the CoM
@@ -725,14 +733,10 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
             shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
                           trace=trace, phase="takeoff aim")[0]
             runs += 1
-        if shot is None:
-            if best is None:
-                break
-            # no takeoff, or no flight: the correction overshot; go back halfway toward the
-            # aim of the best shot
-            shift = best_aim[0] + BACKTRACK * (shift - best_aim[0])
-            spin = best_aim[1] + BACKTRACK * (spin - best_aim[1])
-        else:
+        if shot is None and best is None:
+            break
+        overshot = shot is None                  # no takeoff, or no flight
+        if shot is not None:
             score = _score(shot)
             if score < best_score:
                 residual = float(np.linalg.norm(shot.takeoff_velocity[:2]
@@ -742,6 +746,12 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
             if shot.error < LANDING_TOLERANCE and \
                     abs(shot.pitch - PITCH_WANT) < PITCH_TOLERANCE:
                 break
+            overshot = score > OVERSHOOT * best_score + OVERSHOOT_BY   # far worse than the best
+        if overshot:
+            # the correction overshot: go back halfway toward the aim of the best shot
+            shift = best_aim[0] + BACKTRACK * (shift - best_aim[0])
+            spin = best_aim[1] + BACKTRACK * (spin - best_aim[1])
+        else:
             miss = shot.landing - tgt
             miss[1] = 0.0
             shift = shift - miss

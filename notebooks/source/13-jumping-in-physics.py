@@ -267,7 +267,10 @@ assert wd.chosen in wd.best and ok[wd.chosen], "the chosen crouch must be a feas
 # at leg extension (m/s), the trunk lean at extension (rad) and the push line's elevation
 # (rad). The PD torques saturate at about people's peak joint moments, so the set point's
 # speed is a command, not the body's speed: the aim (section 4) finds the commands that
-# give the takeoff it needs.
+# give the takeoff it needs. Its first guess is the nearest takeoff of a table of commands
+# run once per rig (`engine_aim.command_table`); for a jump (nearly) in place a 2D rig may
+# start from a push line leaning back past the vertical, a 3D rig does not
+# (`engine_aim.STEEP_DIMS`: on the 3D benchmark's near-vertical targets fewer stood with it).
 
 # %%
 th = jump.thrust
@@ -529,7 +532,10 @@ assert np.allclose(coef[1], v_sim, atol=0.03), (
 # 1. **takeoff aim**: a linear least-squares fit of the takeoff velocity and spin in three
 #    commands over the nearest short runs (from rest to just after takeoff), solved, batch
 #    after batch; then one whole flight is simulated; its miss moves the aim point and the
-#    takeoff aim runs again (at most `CORRECTIONS` = 3 times);
+#    takeoff aim runs again (at most `CORRECTIONS` = 3 times). A correction whose flight
+#    does not take off, or scores worse than `OVERSHOOT` = 2 times the best flight's score
+#    plus `OVERSHOOT_BY` = 5 cm, overshot: the next aim goes back halfway toward the best
+#    flight's instead of correcting from the bad one;
 # 2. **speed secant**: three flights around the best set-point speed, a line fitted through
 #    the landings, one more flight;
 # 3. **in-air correction**: from the engine state where the legs start forward (the same for

@@ -309,14 +309,14 @@ class CommandTable:
 
     def guess(self, want, spin: float) -> np.ndarray:
         """Commands (4,) whose takeoff is nearest ``want`` (dim,) with angular momentum near
-        ``spin``; the speed command scaled by the ratio of the speeds."""
+        ``spin``; the speed command scaled by the ratio of the speeds. A push line past the
+        vertical is offered only to a (nearly) vertical jump of a rig of :data:`STEEP_DIMS`."""
         want = np.asarray(want, float)
         ok = np.isfinite(self.spin)
         # a steep push line only for (nearly) vertical jumps, of the rigs of STEEP_DIMS
         if want[0] > BACKWARD_BELOW or want.shape[0] not in STEEP_DIMS:
             ok &= self.commands[:, 3] < np.radians(90.0)
         v = self.velocity[ok]
-        want = np.asarray(want, float)
         d = (np.sum((v - want) ** 2, axis=-1) / max(float(want @ want), 0.25)
              + (SPIN_WEIGHT * (self.spin[ok] - spin)) ** 2)
         i = int(np.argmin(d))

@@ -150,6 +150,37 @@ def test_candidates_that_share_a_windup_share_its_run(rig):
     np.testing.assert_array_equal(shared.touching, whole.touching)
 
 
+def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(rig):
+    # the aim and the landing choice build one schedule per batch: every candidate must get
+    # the set points it gets alone (its own IK clock to the end of its own push), whatever the
+    # batch, or a plan would change with the company its candidates keep
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    model = rig_model(rig)
+    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
+    times = np.arange(1500) * 1e-3
+    u = np.array([[0.1, 3.0, 0.3, 1.2], [0.1, 3.0, 0.3, 1.2], [0.2, 2.2, 0.0, 1.3]])
+    t_off = np.array([0.7, 0.75, 0.8])
+    airs = np.array([et.flight_pose(rig, hip=h, knee=0.3 + 0.5 * h) for h in (0.5, 0.7, 0.9)])
+    depth, lean, ta = np.array([0.12, 0.25, 0.12]), np.array([0.0, -0.3, -0.6]), \
+        np.array([0.15, 0.2, 0.25])
+    absorb = et.absorb_pose(model, depth, lean)
+    batch = ea.commands_schedule(model, times, crouch, 0.4, u, t_takeoff=t_off, air=airs,
+                                 t_touchdown=1.1, absorb=absorb, absorb_time=ta)
+    for i in range(3):
+        alone = ea.commands_schedule(model, times, crouch, 0.4, u[i], t_takeoff=t_off[i],
+                                     air=airs[i], t_touchdown=1.1,
+                                     absorb=et.absorb_pose(model, depth[i], lean[i]),
+                                     absorb_time=ta[i])
+        np.testing.assert_array_equal(batch.angles[i], alone.angles[0])
+        np.testing.assert_array_equal(batch.t_push[i], alone.t_push[0])
+    # the candidates differ where they should: the push, the legs in the air, the landing
+    assert not np.array_equal(batch.angles[0], batch.angles[1])
+    assert not np.array_equal(batch.angles[0, :700], batch.angles[2, :700])
+
+
 def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):
     # a target 2.8 cm ahead (just outside VERTICAL_RADIUS): the least-speed rule gave a hop of
     # 0.15 s, which the aim could not tell from a skip of the feet, and the plan was refused

@@ -175,16 +175,13 @@ def first_flight(touching: np.ndarray, dt: float, start: int = 0) -> int | None:
 def commands_schedule(model, times, win, tw, u, **extra):
     """Set points of candidates ``u`` (B, 3 or 4) = (trunk lean added to the crouch's,
     set-point speed, trunk lean at leg extension[, push-line elevation]), the push line at
-    ``win``'s elevation when the fourth is not given."""
+    ``win``'s elevation when the fourth is not given; ``extra`` as
+    :func:`~.engine_thrust.build_schedule` takes it (scalars or one row per candidate)."""
     u = np.atleast_2d(np.asarray(u, dtype=float))
-    out = []
-    for row in u:
-        alpha = row[3] if row.shape[0] > 3 else win.alpha
-        out.append(et.build_schedule(model, times, crouch=win.pelvis, lean=win.lean + row[0],
-                                     t_windup=tw, alpha=[alpha], speed=[row[1]],
-                                     lean_end=[row[2]], **extra))
-    return et.Schedule(times, np.concatenate([s.angles for s in out]),
-                       np.concatenate([s.t_push for s in out]))
+    alpha = u[:, 3] if u.shape[1] > 3 else win.alpha
+    return et.build_schedule(model, times, crouch=win.pelvis, lean=win.lean + u[:, 0],
+                             t_windup=tw, alpha=alpha, speed=u[:, 1], lean_end=u[:, 2],
+                             **extra)
 
 
 def takeoffs(runner, model, state0, times, win, tw, u):

@@ -571,10 +571,8 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     cmds = np.atleast_2d(cmds)
     probe = ea.commands_schedule(model, times[:2], crouch, tw, cmds)
     t_sw = tw + probe.t_push + SWING_DELAY
-    airs = np.broadcast_to(air, (cmds.shape[0], model.rig.n_dof))
-    sched = [ea.commands_schedule(model, times, crouch, tw, c, t_takeoff=[t], air=a)
-             for c, t, a in zip(cmds, t_sw, airs, strict=True)]
-    angles = np.concatenate([sc.angles for sc in sched])
+    angles = ea.commands_schedule(model, times, crouch, tw, cmds, t_takeoff=t_sw,
+                                  air=air).angles
     k0 = 0 if start is None else int(start[0])
     run = runner.run(state0 if start is None else start[1],
                      runner.controls(angles, times, np.inf)[:, k0:])
@@ -874,14 +872,13 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     t_sw = [_swing_time(model, crouch, tw, aim_r.commands)]
 
     def simulate(cands):
-        angles = np.empty((len(cands), times.shape[0], rig.n_dof))
-        for i, (d, lean, ta, step, stance) in enumerate(cands):
-            s = ea.commands_schedule(model, times, crouch, tw, aim_r.commands, t_takeoff=t_sw,
-                                     t_touchdown=[t_td], air=air,
-                                     absorb=et.absorb_pose(model, d, lean), absorb_time=ta)
-            angles[i] = s.angles[0]
-            if step:
-                angles[i] += _step_offsets(rig, times, t_td, step, stance)
+        depth, lean, ta, step, stance = np.array(cands, float).T
+        absorb = et.absorb_pose(model, depth, lean)
+        angles = ea.commands_schedule(model, times, crouch, tw, aim_r.commands, t_takeoff=t_sw,
+                                      t_touchdown=t_td, air=air, absorb=absorb,
+                                      absorb_time=ta).angles
+        for i in np.flatnonzero(step):
+            angles[i] += _step_offsets(rig, times, t_td, step[i], stance[i])
         angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
         ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
         fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))

@@ -136,17 +136,28 @@ def capture_pose(model, vx: float, g: float = 9.81) -> np.ndarray:
     return poses[i]
 
 
-def absorb_pose(model, depth: float, lean: float) -> np.ndarray:
-    """The absorbing crouch after touchdown, angles (n_dof,): the balanced crouch (seed IK,
-    trunk over the feet) with the pelvis ``depth`` m below standing, and ``lean`` rad more
-    trunk lean (forward positive) against the body's forward speed."""
+def absorb_pose(model, depth, lean) -> np.ndarray:
+    """The absorbing crouch after touchdown, angles (n_dof,), or (B, n_dof) for ``depth`` and
+    ``lean`` of shape (B,): the balanced crouch (seed IK, trunk over the feet) with the pelvis
+    ``depth`` m below standing, and ``lean`` rad more trunk lean (forward positive) against
+    the body's forward speed.
+
+    >>> import jumplab as jl
+    >>> from jumplab.controller.model import rig_model
+    >>> model = rig_model(jl.humanoid_2d())
+    >>> both = absorb_pose(model, [0.12, 0.25], [0.0, -0.3])
+    >>> both.shape, bool(np.array_equal(both[1], absorb_pose(model, 0.25, -0.3)))
+    ((2, 14), True)
+    """
     from . import windup as wu
 
-    p = model.standing_pelvis.copy()
-    p[1] = max(model.extended_height - depth, model.crouch_low)
-    q, lean0, _ = wu.balanced_pose(model, p[None])
-    q, _ = model.lean_angles(q, lean0 * 0.0 + lean)
-    return np.clip(q[0], model.rig.limits[:, 0], model.rig.limits[:, 1])
+    depth, lean = np.broadcast_arrays(np.asarray(depth, float), np.asarray(lean, float))
+    p = np.repeat(model.standing_pelvis[None], max(depth.size, 1), axis=0)
+    p[:, 1] = np.maximum(model.extended_height - depth.ravel(), model.crouch_low)
+    q, _, _ = wu.balanced_pose(model, p)
+    q, _ = model.lean_angles(q, lean.ravel())
+    q = np.clip(q, model.rig.limits[:, 0], model.rig.limits[:, 1])
+    return q[0] if depth.ndim == 0 else q
 
 
 @dataclass(frozen=True)
@@ -170,42 +181,73 @@ class Schedule:
 
 def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
                    lean_end=None, t_takeoff=None, t_touchdown=None, air=None, absorb=None,
-                   absorb_time: float = ABSORB_TIME) -> Schedule:
-    """Set points at step ``times`` (n,) for candidates ``alpha``, ``speed`` (B,).
+                   absorb_time=ABSORB_TIME) -> Schedule:
+    """Set points at step ``times`` (n,) for a batch of B candidates.
+
+    Every per-candidate argument is a scalar (the same for all) or has shape (B,) (poses
+    (B, n_dof)); B is their broadcast length.
 
     Parameters
     ----------
     model : RigModel
     crouch : ndarray, shape (dim,)
         Pelvis of the windup pose, m.
-    lean : float
+    lean : float or array_like, shape (B,)
         Trunk lean of the windup pose, rad (forward positive).
-    alpha, speed : array_like, shape (B,)
+    alpha, speed : float or array_like, shape (B,)
         Elevation of the push line (rad above +x, in the sagittal plane) and the set point's
         speed at leg extension (m/s).
-    lean_end : array_like, shape (B,), optional
+    lean_end : float or array_like, shape (B,), optional
         Trunk lean the push turns to by leg extension, rad (default ``lean``, held): how the
         trunk turns in the push sets the body's angular momentum at takeoff.
-    t_takeoff, t_touchdown : array_like, shape (B,), optional
+    t_takeoff, t_touchdown : float or array_like, shape (B,), optional
         When the legs come forward and when the landing starts, s (default: never).
-    air : ndarray, shape (n_dof,), optional
+    air : ndarray, shape (n_dof,) or (B, n_dof), optional
         Touchdown pose (default :func:`flight_pose`).
-    absorb : ndarray, shape (B, n_dof) or (n_dof,), optional
+    absorb : ndarray, shape (n_dof,) or (B, n_dof), optional
         Absorbing crouch (default :func:`absorb_pose` at 0.15 m).
+    absorb_time : float or array_like, shape (B,)
+        Time over which the landing blends into the absorbing crouch, s.
+
+    Each candidate's seed IK runs on its own coarse clock (every :data:`IK_STEP` to the end
+    of its push), once per distinct push: a batch gives each candidate the set points it
+    gets alone.
+
+    >>> import jumplab as jl
+    >>> from jumplab.controller.model import rig_model
+    >>> model = rig_model(jl.humanoid_2d())
+    >>> t = np.arange(0.0, 1.0, 0.001)
+    >>> kw = dict(crouch=model.standing_pelvis - [0.0, 0.15], t_windup=0.4, speed=1.5)
+    >>> both = build_schedule(model, t, lean=[0.1, 0.3], alpha=[1.2, 1.3], **kw)
+    >>> one = build_schedule(model, t, lean=0.3, alpha=1.3, **kw)
+    >>> both.angles.shape, bool(np.array_equal(both.angles[1], one.angles[0]))
+    ((2, 1000, 14), True)
     """
     rig = model.rig
     t = np.asarray(times, dtype=float)
-    alpha = np.atleast_1d(np.asarray(alpha, dtype=float))
-    speed = np.atleast_1d(np.asarray(speed, dtype=float))
-    b = alpha.shape[0]
     n = t.shape[0]
     dim = model.dim
     crouch = np.asarray(crouch, dtype=float)
+    per = {"lean": lean, "alpha": alpha, "speed": speed,
+           "lean_end": lean if lean_end is None else lean_end,
+           "t_takeoff": np.inf if t_takeoff is None else t_takeoff,
+           "t_touchdown": np.inf if t_touchdown is None else t_touchdown,
+           "absorb_time": absorb_time}
+    per = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in per.items()}
+    poses = {k: np.asarray(v, dtype=float) for k, v in (("air", air), ("absorb", absorb))
+             if v is not None}
+    sizes = [v.shape[0] for v in per.values()] + [v.shape[0] for v in poses.values()
+                                                  if v.ndim == 2]
+    try:
+        b = int(np.broadcast_shapes(*[(s,) for s in sizes])[0])
+    except ValueError as exc:
+        raise JumpLabError(f"the candidates' arguments must have one length B (or 1), got "
+                           f"lengths {sorted(set(sizes))}") from exc
+    per = {k: np.broadcast_to(v, (b,)) for k, v in per.items()}
+    lean, alpha, speed, lean_end = (per[k] for k in ("lean", "alpha", "speed", "lean_end"))
     d = np.zeros((b, dim))
     d[:, 0] = np.cos(alpha)
     d[:, 1] = np.sin(alpha)
-    if dim == 3 and crouch.shape[0] == 3:
-        pass
     ext = model.extension_distance(np.broadcast_to(crouch, (b, dim)), d)
     t_push = 2.0 * ext / np.maximum(speed, 1e-3)
     w = smoothstep(t / t_windup)                                     # (n,)
@@ -213,38 +255,42 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
     u = np.clip(t[None, :] - t_windup, 0.0, t_push[:, None])         # (B, n)
     s = 0.5 * (speed / np.maximum(t_push, 1e-6))[:, None] * u * u
     pel = pel[None] + s[..., None] * d[:, None, :]
-    lean_t = np.broadcast_to(w * float(lean), (b, n)).copy()
-    if lean_end is not None:
-        turn = np.atleast_1d(np.asarray(lean_end, dtype=float)) - float(lean)
-        up0 = smoothstep((t[None, :] - t_windup) / np.maximum(t_push[:, None], 1e-6))
-        lean_t = lean_t + up0 * np.broadcast_to(turn, (b,))[:, None]
-    # the seed's IK on a coarse clock (every IK_STEP), linear in between
+    up0 = smoothstep((t[None, :] - t_windup) / np.maximum(t_push[:, None], 1e-6))
+    lean_t = w[None, :] * lean[:, None] + up0 * (lean_end - lean)[:, None]
+    # the seed's IK on a coarse clock (every IK_STEP to the end of each push, linear in
+    # between), once per distinct push
     stride = max(1, int(round(IK_STEP / max(float(t[1] - t[0]), 1e-9)))) if n > 1 else 1
-    t_end = float(t_windup) + float(t_push.max())
-    last = min(n - 1, int(np.searchsorted(t, t_end)) + stride)
-    coarse = np.unique(np.concatenate([np.arange(0, last + 1, stride), [last]]))
-    qc, _, _ = model.plant(pel[:, coarse].reshape(-1, dim), lean_t[:, coarse].reshape(-1))
-    qc = qc.reshape(b, coarse.size, rig.n_dof)
-    q = np.empty((b, n, rig.n_dof))
-    for j in range(rig.n_dof):
-        for i in range(b):
-            q[i, :, j] = np.interp(np.arange(n), coarse, qc[i, :, j])
+    last = np.minimum(n - 1, np.searchsorted(t, float(t_windup) + t_push) + stride)
+    key = np.stack([lean, alpha, speed, lean_end, last], axis=1)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    coarse = [np.unique(np.concatenate([np.arange(0, last[i] + 1, stride), [last[i]]]))
+              for i in first]
+    nodes = list(zip(first, coarse, strict=True))
+    qc, _, _ = model.plant(np.concatenate([pel[i, c] for i, c in nodes]),
+                           np.concatenate([lean_t[i, c] for i, c in nodes]))
+    ends = np.cumsum([c.size for c in coarse])[:-1]
+    q_push = np.empty((first.size, n, rig.n_dof))
+    steps = np.arange(n)
+    for r, (c, qr) in enumerate(zip(coarse, np.split(qc, ends), strict=True)):
+        for j in range(rig.n_dof):
+            q_push[r, :, j] = np.interp(steps, c, qr[:, j])
+    q = q_push[np.ravel(inverse)]
     sh = flexion_dofs(rig, "shoulder")
-    up = smoothstep((t[None, :] - t_windup) / np.maximum(t_push[:, None], 1e-6))
-    arm = ARM_BACK * w[None, :] + (ARM_FORWARD - ARM_BACK) * up
+    arm = ARM_BACK * w[None, :] + (ARM_FORWARD - ARM_BACK) * up0
     q[:, :, sh] = arm[..., None]
     if t_takeoff is not None:
-        air = flight_pose(rig) if air is None else np.asarray(air, float)
-        t_off = np.broadcast_to(np.asarray(t_takeoff, float), (b,))
-        wa = smoothstep((t[None, :] - t_off[:, None]) / AIR_BLEND)[..., None]
-        q = (1.0 - wa) * q + wa * air
+        air = flight_pose(rig) if air is None else poses["air"]
+        air = np.broadcast_to(air, (b, rig.n_dof))
+        wa = smoothstep((t[None, :] - per["t_takeoff"][:, None]) / AIR_BLEND)[..., None]
+        q = (1.0 - wa) * q + wa * air[:, None, :]
         if t_touchdown is not None:
-            absorb = absorb_pose(model, 0.15, 0.2) if absorb is None else np.asarray(absorb)
+            absorb = absorb_pose(model, 0.15, 0.2) if absorb is None else poses["absorb"]
             absorb = np.broadcast_to(absorb, (b, rig.n_dof))
-            t_td = np.broadcast_to(np.asarray(t_touchdown, float), (b,))
-            wl = smoothstep((t[None, :] - t_td[:, None]) / absorb_time)[..., None]
+            t_td = per["t_touchdown"][:, None]
+            ta = per["absorb_time"][:, None]
+            wl = smoothstep((t[None, :] - t_td) / ta)[..., None]
             q = (1.0 - wl) * q + wl * absorb[:, None, :]
-            ws = smoothstep((t[None, :] - t_td[:, None] - absorb_time) / STAND_TIME)[..., None]
+            ws = smoothstep((t[None, :] - t_td - ta) / STAND_TIME)[..., None]
             q = (1.0 - ws) * q
     q = np.clip(q, rig.limits[:, 0], rig.limits[:, 1])
     return Schedule(t, q, t_push)

@@ -150,16 +150,19 @@ def test_candidates_that_share_a_windup_share_its_run(rig):
     np.testing.assert_array_equal(shared.touching, whole.touching)
 
 
-def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(rig):
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(dim):
     # the aim and the landing choice build one schedule per batch: every candidate must get
     # the set points it gets alone (its own IK clock to the end of its own push), whatever the
-    # batch, or a plan would change with the company its candidates keep
+    # batch, or a plan would change with the company its candidates keep. Bit for bit in 2D;
+    # the 3D IK's batched products round differently (about 1e-16 rad)
     from jumplab.controller import engine_aim as ea
     from jumplab.controller import engine_thrust as et
     from jumplab.controller.model import rig_model
 
+    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
     model = rig_model(rig)
-    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
+    crouch = ea.Crouch(model.standing_pelvis - 0.15 * np.eye(dim)[1], 0.3, float(ea.ALPHA))
     times = np.arange(1500) * 1e-3
     u = np.array([[0.1, 3.0, 0.3, 1.2], [0.1, 3.0, 0.3, 1.2], [0.2, 2.2, 0.0, 1.3]])
     t_off = np.array([0.7, 0.75, 0.8])
@@ -169,16 +172,17 @@ def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(rig):
     absorb = et.absorb_pose(model, depth, lean)
     batch = ea.commands_schedule(model, times, crouch, 0.4, u, t_takeoff=t_off, air=airs,
                                  t_touchdown=1.1, absorb=absorb, absorb_time=ta)
+    atol = 0.0 if dim == 2 else 1e-12
     for i in range(3):
         alone = ea.commands_schedule(model, times, crouch, 0.4, u[i], t_takeoff=t_off[i],
                                      air=airs[i], t_touchdown=1.1,
                                      absorb=et.absorb_pose(model, depth[i], lean[i]),
                                      absorb_time=ta[i])
-        np.testing.assert_array_equal(batch.angles[i], alone.angles[0])
+        np.testing.assert_allclose(batch.angles[i], alone.angles[0], rtol=0, atol=atol)
         np.testing.assert_array_equal(batch.t_push[i], alone.t_push[0])
     # the candidates differ where they should: the push, the legs in the air, the landing
-    assert not np.array_equal(batch.angles[0], batch.angles[1])
-    assert not np.array_equal(batch.angles[0, :700], batch.angles[2, :700])
+    assert np.abs(batch.angles[0] - batch.angles[1]).max() > 0.01
+    assert np.abs(batch.angles[0, :700] - batch.angles[2, :700]).max() > 0.01
 
 
 def test_a_short_hop_flies_long_enough_to_be_a_flight(rig):

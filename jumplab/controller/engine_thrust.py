@@ -211,7 +211,8 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
 
     Each candidate's seed IK runs on its own coarse clock (every :data:`IK_STEP` to the end
     of its push), once per distinct push: a batch gives each candidate the set points it
-    gets alone.
+    gets alone (bit for bit in 2D; in 3D the batched IK's products round differently, by
+    about 1e-16 rad).
 
     >>> import jumplab as jl
     >>> from jumplab.controller.model import rig_model

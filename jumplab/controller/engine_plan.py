@@ -569,8 +569,7 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     from ..physics.simulation import balance_centroid
 
     cmds = np.atleast_2d(cmds)
-    probe = ea.commands_schedule(model, times[:2], crouch, tw, cmds)
-    t_sw = tw + probe.t_push + SWING_DELAY
+    t_sw = _swing_times(model, crouch, tw, cmds)
     angles = ea.commands_schedule(model, times, crouch, tw, cmds, t_takeoff=t_sw,
                                   air=air).angles
     k0 = 0 if start is None else int(start[0])
@@ -852,10 +851,11 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air, trac
     return best, runs
 
 
-def _swing_time(model, crouch, tw, commands) -> float:
-    """When the legs come forward: :data:`SWING_DELAY` after the set point's push ends."""
-    probe = ea.commands_schedule(model, np.zeros(2) + [0.0, 1e-3], crouch, tw, commands)
-    return float(tw + probe.t_push[0] + SWING_DELAY)
+def _swing_times(model, crouch, tw, commands) -> np.ndarray:
+    """When the legs come forward for candidates ``commands`` (B, 4) or (4,), s, shape (B,):
+    :data:`SWING_DELAY` after the set point's push ends."""
+    probe = ea.commands_schedule(model, np.array([0.0, 1e-3]), crouch, tw, commands)
+    return tw + probe.t_push + SWING_DELAY
 
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):
@@ -869,7 +869,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     :data:`STEP_COST`), then those that stay up, then the rest."""
     rig = model.rig
     t_td = float(times[k_td])
-    t_sw = [_swing_time(model, crouch, tw, aim_r.commands)]
+    t_sw = _swing_times(model, crouch, tw, aim_r.commands)
 
     def simulate(cands):
         depth, lean, ta, step, stance = np.array(cands, float).T

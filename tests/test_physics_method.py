@@ -89,11 +89,80 @@ def test_energy_ledger_and_forces(jump):
 
 
 def test_the_landing_runs_with_feedback(jump):
-    # eight rounds (every 0.1 s for 0.8 s), and the offsets they ended with, in radians
+    # a round every 0.1 s for 0.8 s at most (fewer once the body is predicted to stand
+    # still), and the offsets they ended with, in radians
     landed = jump.landed
-    assert landed.feedback_rounds == 8
+    assert 1 <= landed.feedback_rounds <= 8
     assert landed.offsets.shape == (4,) and np.all(np.isfinite(landed.offsets))
     assert np.all(np.abs(landed.offsets) <= 8 * np.asarray(ep.FEEDBACK_STEPS) + 1e-12)
+
+
+def test_the_feedback_stops_once_the_body_is_predicted_to_stand_still(rig, monkeypatch):
+    # with no bar to standing still the feedback stops at its first look and the landing
+    # keeps the choice's set points (no offsets); with a bar no landing clears it looks
+    # every 0.1 s for the whole 0.8 s
+    monkeypatch.setattr(ep, "FEEDBACK_STILL_MARGIN", -np.inf)
+    monkeypatch.setattr(ep, "FEEDBACK_STILL_SPEED", np.inf)
+    first = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    assert first.landed.feedback_rounds == 0
+    assert np.all(first.landed.offsets == 0.0)
+    monkeypatch.setattr(ep, "FEEDBACK_STILL_MARGIN", np.inf)
+    every = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    assert every.landed.feedback_rounds == 8
+
+
+def _fallen_first_choice(monkeypatch, calls):
+    """The first crouch's landing choice sees every candidate fall; ``calls`` counts the
+    choices and records which choice each landing feedback ran after."""
+    import dataclasses
+
+    choice, feedback = ep._landing_choice, ep._landing_feedback
+
+    def fallen_first(*args, **kwargs):
+        out = choice(*args, **kwargs)
+        calls["choice"] += 1
+        if calls["choice"] == 1:
+            out = [(ref, dataclasses.replace(landed, fell=True, balanced=False))
+                   for ref, landed in out]
+        return out
+
+    def counted(*args, **kwargs):
+        calls["feedback_after"].append(calls["choice"])
+        return feedback(*args, **kwargs)
+
+    monkeypatch.setattr(ep, "_landing_choice", fallen_first)
+    monkeypatch.setattr(ep, "_landing_feedback", counted)
+
+
+def test_a_crouch_whose_every_landing_falls_gives_way_at_once(rig, monkeypatch):
+    # no feedback and no official run for the first crouch: the next one is aimed at once
+    calls = {"choice": 0, "feedback_after": []}
+    _fallen_first_choice(monkeypatch, calls)
+    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
+    assert calls["choice"] >= 2 and calls["feedback_after"]
+    assert min(calls["feedback_after"]) >= 2, calls
+    assert jump.options["windup_tries"] >= 2 and jump.windup.chosen != first
+
+
+def test_a_given_up_crouch_is_run_when_no_later_one_comes_down(rig, monkeypatch):
+    # the later crouches do not take off and come down: the given-up first one is run after
+    # all (its landings with their feedback), and it is the jump
+    calls = {"choice": 0, "feedback_after": []}
+    _fallen_first_choice(monkeypatch, calls)
+    aim, aims = ep._aim_landing, []
+
+    def first_only(*args, **kwargs):
+        aims.append(1)
+        return aim(*args, **kwargs) if len(aims) == 1 else (None, 0, 0, args[10])
+
+    monkeypatch.setattr(ep, "_aim_landing", first_only)
+    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
+    assert len(aims) == ep.WINDUP_TRIES and calls["choice"] == 1
+    assert calls["feedback_after"] and set(calls["feedback_after"]) == {1}
+    assert jump.windup.chosen == first and jump.options["windup_tries"] == 1
+    assert np.isfinite(jump.landing_error)
 
 
 def test_balance_is_reported(jump):
@@ -224,13 +293,12 @@ def test_the_recovery_step_swings_one_leg_forward_and_stays_in_a_stride(rig):
 
 
 def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
-    # a target 0.4 m ahead: the body lands with its capture point about 0.4 m beyond the
-    # feet's centroid, past the toes. No absorbing crouch ends over the feet, so the landing
-    # tries the steps, and takes one: the feet end apart in a stride. (Whether the step then
-    # stands is the benchmark's measure: of its first 40 targets, 29 end balanced with the
-    # steps and 24 without, from one crouch each.) One crouch: the landing is what is tested.
+    # a target 0.65 m ahead: the body lands with its capture point about 0.34 m beyond the
+    # feet's centroid, 0.22 m past the toes. No absorbing crouch ends over the feet, so the
+    # landing tries the steps, and takes one: the feet end apart in a stride. (Whether a step
+    # stands is the benchmark's measure.) One crouch: the landing is what is tested.
     monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
-    target = (0.4, 0.0)
+    target = (0.65, 0.0)
     jump = jl.plan_jump(rig, target, method="physics")
     assert jump.landed.step > 0, jump.landed
     assert jump.landed.candidates == len(ep.LANDING_CANDIDATES) + len(ep.STEP_CANDIDATES)
@@ -308,11 +376,11 @@ def test_a_correction_that_flies_far_worse_goes_back_toward_the_best(rig, monkey
 
 
 def test_a_landing_that_does_not_stand_gives_way_to_the_next_of_the_ranking(rig, monkeypatch):
-    # 0.35 m ahead, from the seed's crouch only: the landing the choice ranks first does not
+    # 0.7 m ahead, from the seed's crouch only: the landing the choice ranks first does not
     # stand once its feedback has run; the second, run the same way from the same touchdown,
     # does
     monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
-    target = (0.35, 0.0)
+    target = (0.7, 0.0)
     jump = jl.plan_jump(rig, target, method="physics")
     assert 2 <= jump.landed.tries <= ep.LANDING_TRIES, jump.landed
     assert jump.balanced, jump.landed
@@ -413,7 +481,10 @@ def test_3d_reported_landing_is_the_official_runs(jump3):
                                       m.root_rotation[f]))
     miss = cen - jump3.landing
     miss[1] = 0.0
-    assert np.linalg.norm(miss) < 0.005, (cen, jump3.landing)
+    # the frame nearest the touchdown is up to half a frame (8 ms) from it, in which the
+    # second foot comes down and the landing's set points act: on this jump the centroid is
+    # 1.2 mm from the touchdown's one frame before it and 5.1 mm one frame after
+    assert np.linalg.norm(miss) < 0.01, (cen, jump3.landing)
 
 
 def test_3d_crouch_tries_are_distinct_crouches(rig3, jump3):

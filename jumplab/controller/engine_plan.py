@@ -46,16 +46,20 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    contact-free flight, smooth in the pose) and the landing distance is solved in the hip
    flexion.
 5. **Landing**: from the simulated touchdown state, a batch of absorbing crouches (depth,
-   lean, duration) is simulated and the one that ends standing balanced and stillest is kept.
+   lean, duration) is simulated for :data:`CHOICE_TIME` and the one that ends standing
+   balanced and stillest is kept.
    When none ends over the feet (the CoM's capture point lies beyond the toes or behind the
    heels), recovery steps forward are simulated too (:func:`_step_offsets`, 2D), and the
    body may end standing in a stride. Then the landing runs with feedback
    (:func:`_landing_feedback`, a receding horizon): every :data:`FEEDBACK_CHUNK` s the engine
    predicts, from the body's state, the crouch with set-point offsets of the ankles, knees,
    hips and spine moved either way, and the one whose capture point ends deepest inside the
-   feet (still, upright, not fallen) is kept for the next chunk. The kept controls are
+   feet (still, upright, not fallen) is kept for the next chunk, until the body as it is
+   is predicted to stand still. The kept controls are
    replayed in the official run. When that run does not end standing balanced, the next
-   landing of the choice's ranking is run the same way, up to :data:`LANDING_TRIES`.
+   landing of the choice's ranking is run the same way, up to :data:`LANDING_TRIES`. When
+   every candidate of the choice falls, the crouch gives way to the next at once
+   (:data:`HOPELESS`).
 
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
@@ -74,6 +78,8 @@ refused (the character does not jump sideways).
 from __future__ import annotations
 
 import dataclasses
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -116,6 +122,15 @@ OVERSHOOT_BY = 0.05
 #: still moving); at 1.5 s, 13.5 % (56.5 % balanced, 30 % fallen, 50.5 % balanced with the CoM
 #: slower than 0.1 m/s), for about 8 % more planning time.
 SETTLE_TIME = 1.5
+#: How long after the touchdown the landing's choice (:func:`_landing_choice`) simulates each
+#: candidate before it ranks them, s. On 40 of the benchmark's 2D targets (every fifth), 0.8 s
+#: against the whole :data:`SETTLE_TIME`: all 40 stood either way, the engine steps per plan
+#: fell by 16 % at the median (148k to 124k) and 17 % on average, and the crouches tried went
+#: from 51 to 49. On 40 3D targets, with :data:`HOPELESS` as well, 38 stood either way and the
+#: steps fell by 12 % at the median (123k to 108k) and 16 % on average. The ranking at 0.8 s
+#: is as good: which candidates end over the feet is decided by then, and the feedback takes
+#: over from there.
+CHOICE_TIME = 0.8
 #: Landing candidates: absorbing crouch depth (m), extra trunk lean (rad), duration (s).
 LANDING_CANDIDATES = tuple((d, lean, t) for d in (0.12, 0.25) for lean in (-0.6, -0.3, 0.0)
                            for t in (0.15, 0.3))
@@ -195,6 +210,15 @@ FEEDBACK_BLEND = 0.03
 #: candidate that falls within the horizon scores 1000 more.
 FEEDBACK_SPEED_WEIGHT = 0.3
 FEEDBACK_PITCH_WEIGHT = 0.1
+#: The feedback stops looking once the landing with its current offsets is predicted to end
+#: its horizon standing still: the capture point this far inside the feet (m) and the CoM
+#: slower than this (m/s). The engine is deterministic and the official run replays the kept
+#: controls, so that prediction is what the run does up to the horizon; after it the set
+#: points hold. On 40 of the benchmark's 2D targets the same 40 stood, with 2 more landings
+#: run (50 against 48) and 4 % fewer engine steps on average; on 40 3D targets every jump
+#: ended as before (38 stood), with 5 % fewer steps.
+FEEDBACK_STILL_MARGIN = 0.03
+FEEDBACK_STILL_SPEED = 0.05
 #: Delay after the set point's push ends before the legs come forward, s.
 SWING_DELAY = 0.05
 #: Share of the CoM's kinetic energy the segments carry relative to the CoM at takeoff when
@@ -213,6 +237,14 @@ LANDING_TRIES = 3
 #: is another crouch: in 3D, where the samples' mirror twins are one crouch, trying each once
 #: took the 200 3D targets from 91 to 93.5 % balanced (landing error p95 2.31 -> 1.08 cm).
 WINDUP_TRIES = 3
+#: Whether a crouch whose landing choice sees every candidate fall (open loop, from the
+#: simulated touchdown) gives way to the next crouch at once, without the landings' feedback
+#: and official runs (the last crouch always runs them; a given-up crouch is run only when
+#: no later one comes down). Over 40 2D and 40 3D benchmark targets, 7 crouches' choices saw
+#: every candidate fall, and none of their 21 landings, run with the feedback, stood; giving
+#: them up changed no 2D jump and took 7 % of the engine steps off the 2D plans, on average
+#: and at the 95th percentile (the crouches that need it are the slow plans').
+HOPELESS = True
 #: Landing error (m) up to which a balanced jump ends the tries.
 TRY_ERROR = 0.03
 #: What a try's outcome costs in the choice among the tries (m of landing error): not
@@ -859,7 +891,8 @@ def _swing_times(model, crouch, tw, commands) -> np.ndarray:
 
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):
-    """Stage 5: simulate the landing candidates from the touchdown state and rank them: the
+    """Stage 5: simulate the landing candidates from the touchdown state for
+    :data:`CHOICE_TIME` and rank them: the
     absorbing crouches of :data:`LANDING_CANDIDATES` first, and when none of them ends
     standing over the feet, the recovery steps of :data:`STEP_CANDIDATES` as well (a body
     whose capture point lies beyond its toes cannot stop over its feet: it steps).
@@ -870,6 +903,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     rig = model.rig
     t_td = float(times[k_td])
     t_sw = _swing_times(model, crouch, tw, aim_r.commands)
+    n_choice = int(round(CHOICE_TIME / runner.dt)) + 1
 
     def simulate(cands):
         depth, lean, ta, step, stance = np.array(cands, float).T
@@ -880,7 +914,7 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
         for i in np.flatnonzero(step):
             angles[i] += _step_offsets(rig, times, t_td, step[i], stance[i])
         angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
-        ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:]
+        ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:k_td + n_choice]
         fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))
         return angles, fell, margin, speed
 
@@ -972,7 +1006,9 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
     kept candidates reached; the best by :data:`FEEDBACK_SPEED_WEIGHT` and
     :data:`FEEDBACK_PITCH_WEIGHT` over the capture point's margin (no fall first) keeps its
     offsets, and its first chunk is the landing's. What the body does decides the next
-    offsets: it is feedback through the engine's own prediction (a receding horizon).
+    offsets: it is feedback through the engine's own prediction (a receding horizon). It
+    stops early when the current offsets' candidate ends its horizon standing still
+    (:data:`FEEDBACK_STILL_MARGIN`, :data:`FEEDBACK_STILL_SPEED`).
 
     Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets
     (len(FEEDBACK_JOINTS),))."""
@@ -1010,6 +1046,9 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
         ctrl = runner.controls(batch, times[k:end], float(times[-1]))
         run = runner.run(state, ctrl)
         fell, _, margin, speed, pitch = _landing_outcome(runner, model, run)
+        if (not fell[0] and margin[0] > FEEDBACK_STILL_MARGIN
+                and speed[0] < FEEDBACK_STILL_SPEED):
+            break                          # as it is, the body is predicted to stand still
         score = (-margin + FEEDBACK_SPEED_WEIGHT * speed + FEEDBACK_PITCH_WEIGHT * np.abs(pitch)
                  + 1e3 * fell)
         b = int(np.argmin(score))
@@ -1053,6 +1092,33 @@ class _Try:
     error: float
 
 
+@dataclass(frozen=True)
+class _Aimed:
+    """One crouch's thrust and flight, aimed and simulated to the touchdown: the best
+    :class:`_Shot`, the aim's rounds, runs and trace, the CoM's predicted touchdown point
+    (m, facing +x), and the landing's step times (n,) and frame count."""
+
+    aim: _Shot
+    rounds: int
+    runs: int
+    trace: tuple
+    predicted: np.ndarray
+    times: np.ndarray
+    n_frames: int
+
+
+@dataclass(frozen=True)
+class _Hopeless:
+    """A crouch whose every open-loop landing fell in the choice, its landings not yet run:
+    calling it runs them (:func:`_finish_try`) and returns the :class:`_Try`."""
+
+    finish: Callable[[], _Try]
+    runs: int
+
+    def __call__(self) -> _Try:
+        return self.finish()
+
+
 def _try_cost(tr: _Try) -> float:
     """What the choice among the tries minimises: the landing error (m), plus
     :data:`TRY_UNBALANCED` when the jump does not end standing balanced and :data:`TRY_FELL`
@@ -1062,14 +1128,14 @@ def _try_cost(tr: _Try) -> float:
 
 
 def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, offset, tw, g,
-                fps, yaw):
+                fps, yaw, *, defer_hopeless: bool = False):
     """Stages 3-5 from the crouch of ``win`` and the jump's official run (module docstring).
-    Returns a :class:`_Try`, or None when no push from this crouch takes off and comes down."""
-    from ..physics import simulation as sim_mod
+    Returns a :class:`_Try`, or None when no push from this crouch takes off and comes down.
 
-    rig = model.rig
+    With ``defer_hopeless``, a crouch whose landing choice sees every candidate fall is not
+    run further: the result is a :class:`_Hopeless` that runs the rest (the landings'
+    feedback and the official run) when it is called (:data:`HOPELESS`)."""
     dt = runner.dt
-    turn = yaw_matrix(yaw) if rig.dim == 3 else np.eye(rig.dim)
     crouch = ea.Crouch(win.pelvis.copy(), float(win.lean), float(ea.ALPHA))
     times = np.arange(int(round((tw + 2.0) / dt)) + 1) * dt
 
@@ -1083,7 +1149,7 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     if best is None:
         return None
     aim_r = best
-    k_td, landing, state_td = best.k_td, best.landing, best.state_td
+    k_td, state_td = best.k_td, best.state_td
     predicted = ea.touchdown_point(aim_r.takeoff_com, aim_r.takeoff_velocity, float(tgt[1]),
                                    offset, g)[0]
 
@@ -1092,11 +1158,30 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
     n_steps = (n_frames - 1) * runner.per_frame + 1
     times = np.arange(n_steps) * dt
+    choice = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air)
+    aimed = _Aimed(aim_r, rounds, runs, tuple(trace), predicted, times, n_frames)
+    finish = functools.partial(_finish_try, runner, model, win, aimed, choice, tw, tgt,
+                               tgt_world, g, fps, yaw)
+    if defer_hopeless and choice[0][1].fell:      # the ranking puts the fallen ones last
+        return _Hopeless(finish, runs)
+    return finish()
+
+
+def _finish_try(runner, model, win, aimed, choice, tw, tgt, tgt_world, g, fps, yaw) -> _Try:
+    """The rest of :func:`_try_crouch` once the landing's choice is made: each landing of
+    its ranking with its feedback and the jump's official run, until one stands."""
+    from ..physics import simulation as sim_mod
+
+    rig = model.rig
+    dt = runner.dt
+    turn = yaw_matrix(yaw) if rig.dim == 3 else np.eye(rig.dim)
+    aim_r, rounds, runs, trace, times, n_frames = (aimed.aim, aimed.rounds, aimed.runs,
+                                                   aimed.trace, aimed.times, aimed.n_frames)
+    k_td, state_td, landing = aim_r.k_td, aim_r.state_td, aim_r.landing
     # each of the best landings with its feedback, and the jump's official run, until one
     # stands (the touchdown is the same for all: only the landing differs)
     runs_of = []
-    for ref, landed in _landing_choice(runner, model, state_td, k_td, times, crouch, tw,
-                                       aim_r, air):
+    for ref, landed in choice:
         recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times,
                                                          ref)
         landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
@@ -1119,7 +1204,7 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     v_off = turn @ aim_r.takeoff_velocity
     c_off = turn @ aim_r.takeoff_com
     landing = turn @ landing
-    predicted = turn @ predicted
+    predicted = turn @ aimed.predicted
     error = float(np.linalg.norm(landing - tgt_world))
     corrections = max(sum(p == "takeoff aim" for p, _, _ in trace) - 1, 0)
     thrust = EngineThrust(
@@ -1257,16 +1342,22 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         stage = advance(stage, nxt)
         visited.append(stage)
     table = ea.command_table(rig, g=g, fps=fps, t_windup=tw)
-    tries, runs = [], 0
-    for w in _windup_tries(model, win):
+    tries, runs, hopeless = [], 0, []
+    crouches = _windup_tries(model, win)
+    for i, w in enumerate(crouches):
         tr = _try_crouch(runner, model, w, table, state0, path, tgt, tgt_world, air, offset,
-                         tw, g, fps, yaw)
+                         tw, g, fps, yaw, defer_hopeless=HOPELESS and i + 1 < len(crouches))
         if tr is None:
             continue
-        runs += tr.thrust.runs
+        runs += tr.runs if isinstance(tr, _Hopeless) else tr.thrust.runs
+        if isinstance(tr, _Hopeless):
+            hopeless.append(tr)
+            continue
         tries.append(tr)
         if tr.sim.balanced and not tr.sim.fell and tr.error <= TRY_ERROR:
             break
+    if not tries and hopeless:           # no later crouch came down: the first one is run
+        tries.append(hopeless.pop(0)())
     if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")
@@ -1292,5 +1383,6 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         flight=tr.flight, landed=tr.landed, max_speed=float(reach.v_max),
         stages=tuple(visited), yaw=float(yaw),
         options={"seed": int(seed), "n_samples": n, "fps": fps, "simulation": sim,
-                 "engine_runs": runs, "windup_tries": len(tries)},
+                 "engine_runs": runs,
+                 "windup_tries": len(tries) + len(hopeless)},
     )

@@ -408,8 +408,9 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # ### Landing
 #
 # From the simulated touchdown state the planner simulates a batch of absorbing crouches
-# (two depths of the pelvis set point, three trunk leans, two durations) and keeps the one
-# that ends standing and stillest, balanced if any does. Then the legs stand up again.
+# (two depths of the pelvis set point, three trunk leans, two durations) for 0.8 s
+# (`ep.CHOICE_TIME`) and keeps the one that ends standing and stillest, balanced if any does.
+# Then the legs stand up again.
 #
 # A body whose capture point lies beyond its toes cannot stop over its feet, whatever it
 # does with them. People step. When no crouch ends over the feet, the planner (in 2D)
@@ -427,13 +428,18 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # little either way, 0.5 s ahead. It keeps the candidate whose capture point
 # $\xi = x + v\sqrt{h/g}$ ends deepest inside the feet, with the CoM still and the trunk
 # upright and no fall on the way, for the next 0.1 s (`jump.landed.feedback_rounds`,
-# `jump.landed.offsets`). The controls it kept are replayed in the jump's own run.
+# `jump.landed.offsets`). It stops looking sooner once the landing as it is, without a new
+# move, is predicted to end its 0.5 s with the capture point 3 cm inside the feet and the CoM
+# slower than 5 cm/s: the engine is deterministic, so that prediction is what the run will
+# do. The controls it kept are replayed in the jump's own run.
 #
 # The choice sees each candidate as it would go without the feedback; what the body does with
 # it is known only after. So when the chosen landing, with its feedback, does not end
 # standing balanced, the planner runs the next of the choice's ranking the same way (the
 # touchdown is the same: only the landing differs), up to `ep.LANDING_TRIES`, before it
-# tries another crouch (`jump.landed.tries`).
+# tries another crouch (`jump.landed.tries`). When every candidate of the choice falls, the
+# crouch gives way to the next one at once (`ep.HOPELESS`), without running the feedback on
+# any of them.
 
 # %%
 rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | "
@@ -459,8 +465,8 @@ for x in targets:
                 f"{100 * beyond:.1f} cm | "
                 f"{'passes' if whole[x].ok else 'fails ' + ', '.join(whole[x].failed)} |")
 display(Markdown("\n".join(rows)))
-assert all(jumps[x].landed.feedback_rounds == 8 for x in targets), (
-    "the feedback looks again every 0.1 s for 0.8 s after touchdown")
+assert all(0 <= jumps[x].landed.feedback_rounds <= 8 for x in targets), (
+    "the feedback looks again every 0.1 s for at most 0.8 s after touchdown")
 assert all(1 <= jumps[x].options["windup_tries"] <= ep.WINDUP_TRIES for x in targets), (
     "every jump simulates one crouch and at most WINDUP_TRIES")
 assert all(1 <= jumps[x].landed.tries <= ep.LANDING_TRIES for x in targets), (
@@ -1092,7 +1098,7 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
 #   which the step does not plan, so the 3D landing does not step.
 # - A landing that does not stand with its feedback gives way to the next of the choice's
-#   ranking, up to three. Where the CoM comes down against the feet is the takeoff's, and
+#   ranking, up to three, and a crouch whose every candidate landing falls gives way at once. Where the CoM comes down against the feet is the takeoff's, and
 #   the takeoff is the crouch's: a jump that still does not stand is planned again from the
 #   next crouch, up to three, and the try that lands best is kept.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`

@@ -236,7 +236,10 @@ LANDING_TRIES = 3
 #: where the CoM comes down against the feet; the engine's outcome is what tells). Each try
 #: is another crouch: in 3D, where the samples' mirror twins are one crouch, trying each once
 #: took the 200 3D targets from 91 to 93.5 % balanced (landing error p95 2.31 -> 1.08 cm).
-WINDUP_TRIES = 3
+#: A fourth crouch, once :data:`HOPELESS` and the shorter landing made the tries cheaper: on
+#: the 200 3D targets 94.5 -> 98 % balanced (fallen 2.5 -> 1 %), planning time p95 8.5 ->
+#: 10.7 s; on the 200 2D targets 98.5 -> 99.5 % (p95 4.3 -> 5.1 s), the medians the same.
+WINDUP_TRIES = 4
 #: Whether a crouch whose landing choice sees every candidate fall (open loop, from the
 #: simulated touchdown) gives way to the next crouch at once, without the landings' feedback
 #: and official runs (the last crouch always runs them; a given-up crouch is run only when

@@ -1098,9 +1098,10 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
 #   which the step does not plan, so the 3D landing does not step.
 # - A landing that does not stand with its feedback gives way to the next of the choice's
-#   ranking, up to three, and a crouch whose every candidate landing falls gives way at once. Where the CoM comes down against the feet is the takeoff's, and
-#   the takeoff is the crouch's: a jump that still does not stand is planned again from the
-#   next crouch, up to three, and the try that lands best is kept.
+#   ranking, up to three, and a crouch whose every candidate landing falls gives way at once.
+#   Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
+#   crouch's: a jump that still does not stand is planned again from the next crouch, up to
+#   `ep.WINDUP_TRIES`, and the try that lands best is kept.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

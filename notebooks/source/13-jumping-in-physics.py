@@ -929,8 +929,10 @@ display(Markdown(
 # ## 7. Replan the physics jump
 #
 # The slider replans `plan_jump(rig, (x, 0), method="physics")` when you release it (the three
-# targets above are cached); the panel says how long the plan took: a few seconds, and two or
-# three times that when the jump is tried from a second or third crouch (measured below). Beyond the reach the planner refuses with the farthest point it can plan.
+# targets above are cached); the panel says how long the plan took. Section 1 printed the
+# times of the three targets above, and section 2's table how many crouches each tried: every
+# crouch after the first is aimed and simulated anew, and its time adds to the plan's. Beyond
+# the reach the planner refuses with the farthest point it can plan.
 
 # %%
 from jumplab.widgets.landing import ReplanPanel

@@ -380,9 +380,14 @@ def test_a_fallen_body_lies_on_the_floor_and_still_passes_the_check():
     rep = jl.check_physics(sim.motion)
     assert rep.ok, rep.summary()
     assert np.nanmax(rep.friction_ratio[rep.loaded]) <= mjcf.DEFAULT_FRICTION + 1e-3
-    # the reported ground force counts the limbs' contacts: it is M (c'' - g) of the frames
-    gap = np.abs(sim.grf - rep.force)[rep.loaded] / rep.weight
-    assert np.median(gap) < 0.01 and np.percentile(gap, 90) < 0.1
+    # the reported ground force counts the limbs' contacts: it is M (c'' - g) of the frames,
+    # on the frames inside the run (the check gives the first and last frame their
+    # neighbour's second difference; the engine's force there is the frame's own)
+    inner = rep.loaded.copy()
+    inner[[0, -1]] = False
+    assert inner.sum() >= 3
+    gap = np.abs(sim.grf - rep.force)[inner] / rep.weight
+    assert np.median(gap) < 0.01 and np.percentile(gap, 90) < 0.1, gap
     # without limb contacts the fallen body sinks through the floor, and the check sees
     # its CoP where nothing supports it
     sunk = simulate(jump, body_contact=False)

@@ -246,7 +246,7 @@ WINDUP_TRIES = 4
 #: no later one comes down). Over 40 2D and 40 3D benchmark targets, 7 crouches' choices saw
 #: every candidate fall, and none of their 21 landings, run with the feedback, stood; giving
 #: them up changed no 2D jump and took 7 % of the engine steps off the 2D plans, on average
-#: and at the 95th percentile (the crouches that need it are the slow plans').
+#: and at the 95th percentile (it acts on the slow plans, which try more than one crouch).
 HOPELESS = True
 #: Landing error (m) up to which a balanced jump ends the tries.
 TRY_ERROR = 0.03

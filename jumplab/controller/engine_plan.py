@@ -1113,13 +1113,11 @@ class _Aimed:
 @dataclass(frozen=True)
 class _Hopeless:
     """A crouch whose every open-loop landing fell in the choice, its landings not yet run:
-    calling it runs them (:func:`_finish_try`) and returns the :class:`_Try`."""
+    ``finish()`` runs them (:func:`_finish_try`) and returns the :class:`_Try`; ``runs`` are
+    the aim's engine runs it has already cost."""
 
     finish: Callable[[], _Try]
     runs: int
-
-    def __call__(self) -> _Try:
-        return self.finish()
 
 
 def _try_cost(tr: _Try) -> float:
@@ -1136,8 +1134,8 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     Returns a :class:`_Try`, or None when no push from this crouch takes off and comes down.
 
     With ``defer_hopeless``, a crouch whose landing choice sees every candidate fall is not
-    run further: the result is a :class:`_Hopeless` that runs the rest (the landings'
-    feedback and the official run) when it is called (:data:`HOPELESS`)."""
+    run further: the result is a :class:`_Hopeless` whose ``finish()`` runs the rest (the landings'
+    feedback and the official run; :data:`HOPELESS`)."""
     dt = runner.dt
     crouch = ea.Crouch(win.pelvis.copy(), float(win.lean), float(ea.ALPHA))
     times = np.arange(int(round((tw + 2.0) / dt)) + 1) * dt
@@ -1352,15 +1350,16 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
                          tw, g, fps, yaw, defer_hopeless=HOPELESS and i + 1 < len(crouches))
         if tr is None:
             continue
-        runs += tr.runs if isinstance(tr, _Hopeless) else tr.thrust.runs
         if isinstance(tr, _Hopeless):
+            runs += tr.runs
             hopeless.append(tr)
             continue
+        runs += tr.thrust.runs
         tries.append(tr)
         if tr.sim.balanced and not tr.sim.fell and tr.error <= TRY_ERROR:
             break
     if not tries and hopeless:           # no later crouch came down: the first one is run
-        tries.append(hopeless.pop(0)())
+        tries.append(hopeless.pop(0).finish())
     if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")

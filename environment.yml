@@ -13,6 +13,7 @@ dependencies:
       - matplotlib==3.11.2
       - ipywidgets==8.1.9
       - pillow==13.0.0
+      - threadpoolctl==3.8.0
       - pyvista==0.49.3
       - vtk==9.7.2
       - mujoco==4.0.0

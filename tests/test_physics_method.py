@@ -219,6 +219,32 @@ def test_candidates_that_share_a_windup_share_its_run(rig):
     np.testing.assert_array_equal(shared.touching, whole.touching)
 
 
+def test_the_plan_runs_blas_on_one_thread_and_gives_the_rest_back(rig, monkeypatch):
+    # idle OpenBLAS workers spin on the cores the rollouts' threads need
+    import scipy.linalg  # noqa: F401  (every BLAS loaded before the plan)
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from jumplab.controller import engine_thrust as et
+
+    def blas_threads():
+        return [d["num_threads"] for d in threadpool_info() if d["user_api"] == "blas"]
+
+    seen = []
+    rollout = et.EngineRunner._rollout
+
+    def recording(self, s0, control):
+        seen.append(blas_threads())
+        return rollout(self, s0, control)
+
+    monkeypatch.setattr(et.EngineRunner, "_rollout", recording)
+    with threadpool_limits(limits=2, user_api="blas"):
+        before = blas_threads()
+        jl.plan_jump(rig, (0.3, 0.0), method="physics")
+        after = blas_threads()
+    assert before and seen and all(t == [1] * len(before) for t in seen), (before, seen[:3])
+    assert after == before
+
+
 @pytest.mark.parametrize("dim", [2, 3])
 def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(dim):
     # the aim and the landing choice build one schedule per batch: every candidate must get

@@ -1260,6 +1260,7 @@ def _planned_path(model, tgt, t_air, apex_height, tw, g):
     return path, air, offset
 
 
+@et.one_blas_thread()
 def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
                  initial_velocity=None, n_samples=None, seed: int = 0, fps: float = 60.0,
                  face_target: bool = False, g: float = 9.81, **_seed_options):

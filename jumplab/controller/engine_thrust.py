@@ -30,6 +30,7 @@ simulation of the chosen one are the same engine run.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
 import os
@@ -44,7 +45,7 @@ from ..physics import mjcf
 __all__ = [
     "ARM_BACK", "ARM_FORWARD", "EXTRA_LEAN", "AIR_BLEND", "STAND_TIME", "ABSORB_TIME",
     "Schedule", "EngineRunner", "engine_runner", "flight_pose", "absorb_pose", "smoothstep",
-    "flexion_dofs",
+    "flexion_dofs", "one_blas_thread",
 ]
 
 #: Shoulder flexion of the arms' back swing in the windup, rad (flexion 0 = arm down).
@@ -64,6 +65,23 @@ STAND_TIME = 0.6
 IK_STEP = 0.005
 #: Threads of the batched rollouts (the machine's cores, at most 8).
 THREADS = max(1, min(8, os.cpu_count() or 1))
+
+
+@contextlib.contextmanager
+def one_blas_thread():
+    """Numpy's and scipy's BLAS on one thread while the block (or decorated function) runs.
+
+    The rollouts' threads need every core. OpenBLAS's workers keep spinning for a while after
+    a multithreaded call, and the aim's small fits run between its rollouts, so one core was
+    taken by an idle BLAS worker: on a two-core machine a batch of two takeoff runs in a 2D
+    plan went at 12.4 µs a step, against 6.4 µs for the same batch run alone, and ten 2D
+    plans took 16.3 s with one BLAS thread against 19.7 s without. The fits are 3x3 and
+    12x4: one BLAS thread loses nothing there."""
+    import scipy.linalg  # noqa: F401  (scipy's own BLAS, loaded now so that it is limited too)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
 #: Fewest first steps (about 0.1 s) two candidates' controls must share to be simulated once
 #: (:meth:`EngineRunner.run` with ``share=True``).
 SHARED_STEPS = 100

@@ -111,6 +111,56 @@ def test_the_feedback_stops_once_the_body_is_predicted_to_stand_still(rig, monke
     assert every.landed.feedback_rounds == 8
 
 
+def test_each_feedback_round_runs_on_the_candidate_it_kept(rig, monkeypatch):
+    # after its first round the feedback does not run the current offsets' candidate again
+    # from the round's start: the last round's kept run goes on past its horizon, and only
+    # the eight moved candidates are new
+    from jumplab.controller import engine_thrust as et
+
+    args = []
+    feedback = ep._landing_feedback
+
+    def recorded(*a):
+        args.append(a)
+        return feedback(*a)
+
+    monkeypatch.setattr(ep, "_landing_feedback", recorded)
+    monkeypatch.setattr(ep, "FEEDBACK_STILL_MARGIN", np.inf)      # every round is run
+    jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    runner = args[0][0]
+    shapes = []
+    run = et.EngineRunner.run
+
+    def counted(self, state0, control, **kw):
+        shapes.append(control.shape[:2])
+        return run(self, state0, control, **kw)
+
+    monkeypatch.setattr(et.EngineRunner, "run", counted)
+    _, rounds, _ = feedback(*args[0])
+    n_h = int(round(ep.FEEDBACK_HORIZON / runner.dt))
+    n_c = int(round(ep.FEEDBACK_CHUNK / runner.dt))
+    assert rounds == 8
+    assert shapes[:2] == [(1, n_h), (8, n_h)]                 # the first round: all nine
+    later = shapes[2:]
+    assert later == [(1, n_c), (8, n_h)] * 7, later
+
+
+def test_a_run_continued_from_its_last_state_is_the_whole_run_to_round_off(rig):
+    from jumplab.controller import engine_thrust as et
+
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    s0 = runner.initial_state(rig.rest_pose())
+    ctrl = np.zeros((2, 600, runner.model.nu))
+    ctrl[1, :, 0] = 0.5
+    whole = runner.run(s0, ctrl)
+    half = runner.run(s0, ctrl[:, :300])
+    on = half.joined(runner.run(half.state[:, -1], ctrl[:, 300:]), axis=1)
+    np.testing.assert_allclose(on.state, whole.state, rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(on.touching, whole.touching)
+    both = whole.take([1], 300).joined(whole.take([0], 300), axis=0)
+    np.testing.assert_array_equal(both.com, whole.com[::-1, 300:])
+
+
 def _fallen_first_choice(monkeypatch, calls):
     """The first crouch's landing choice sees every candidate fall; ``calls`` counts the
     choices and records which choice each landing feedback ran after."""

@@ -31,6 +31,7 @@ simulation of the chosen one are the same engine run.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import math
 import os
@@ -337,6 +338,16 @@ class Run:
     com: np.ndarray
     com_velocity: np.ndarray
     grf_y: np.ndarray
+
+    def take(self, rows, start: int = 0) -> Run:
+        """The candidates ``rows`` (a list of indices) from step ``start`` on."""
+        return Run(*(getattr(self, f.name)[rows, start:] for f in dataclasses.fields(self)))
+
+    def joined(self, other: Run, axis: int) -> Run:
+        """This run and ``other``: more candidates (``axis=0``), or the same candidates run
+        on from where this one ends (``axis=1``)."""
+        return Run(*(np.concatenate([getattr(self, f.name), getattr(other, f.name)], axis)
+                     for f in dataclasses.fields(self)))
 
 
 class EngineRunner:

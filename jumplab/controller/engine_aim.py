@@ -27,7 +27,8 @@ from . import engine_thrust as et
 
 __all__ = ["AimResult", "EngineReach", "engine_reach", "air_time_rule",
            "MIN_ELEVATION", "NEWTON_STEPS", "AIM_TOLERANCE", "touchdown_point", "Crouch",
-           "takeoffs", "angular_momentum", "first_flight", "commands_schedule", "ALPHA"]
+           "takeoffs", "angular_momentum", "first_flight", "commands_schedule",
+           "commands_push_time", "ALPHA"]
 
 #: Lowest takeoff elevation the physics method plans, rad: the engine's character, pushing
 #: from a balanced crouch with its feet flat, leaves the ground at 60° or steeper (the
@@ -182,6 +183,14 @@ def commands_schedule(model, times, win, tw, u, **extra):
     return et.build_schedule(model, times, crouch=win.pelvis, lean=win.lean + u[:, 0],
                              t_windup=tw, alpha=alpha, speed=u[:, 1], lean_end=u[:, 2],
                              **extra)
+
+
+def commands_push_time(model, win, u) -> np.ndarray:
+    """Duration of the set point's push (B,), s, of candidates ``u`` (B, 3 or 4) or (3 or 4,)
+    as :func:`commands_schedule` reads them (:func:`~.engine_thrust.push_time`)."""
+    u = np.atleast_2d(np.asarray(u, dtype=float))
+    alpha = u[:, 3] if u.shape[1] > 3 else win.alpha
+    return et.push_time(model, win.pelvis, alpha, u[:, 1])
 
 
 def takeoffs(runner, model, state0, times, win, tw, u):

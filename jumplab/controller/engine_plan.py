@@ -889,8 +889,7 @@ def _speed_secant(runner, model, state0, times, crouch, tw, best, tgt, air, trac
 def _swing_times(model, crouch, tw, commands) -> np.ndarray:
     """When the legs come forward for candidates ``commands`` (B, 4) or (4,), s, shape (B,):
     :data:`SWING_DELAY` after the set point's push ends."""
-    probe = ea.commands_schedule(model, np.array([0.0, 1e-3]), crouch, tw, commands)
-    return tw + probe.t_push + SWING_DELAY
+    return tw + ea.commands_push_time(model, crouch, commands) + SWING_DELAY
 
 
 def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air):

@@ -46,7 +46,7 @@ from ..physics import mjcf
 __all__ = [
     "ARM_BACK", "ARM_FORWARD", "EXTRA_LEAN", "AIR_BLEND", "STAND_TIME", "ABSORB_TIME",
     "Schedule", "EngineRunner", "engine_runner", "flight_pose", "absorb_pose", "smoothstep",
-    "flexion_dofs", "one_blas_thread",
+    "flexion_dofs", "one_blas_thread", "push_time", "push_direction",
 ]
 
 #: Shoulder flexion of the arms' back swing in the windup, rad (flexion 0 = arm down).
@@ -198,6 +198,37 @@ class Schedule:
     t_push: np.ndarray
 
 
+def push_direction(alpha, dim: int) -> np.ndarray:
+    """Unit directions (B, dim) of push lines at elevations ``alpha`` (B,) above +x, in the
+    sagittal plane."""
+    alpha = np.atleast_1d(np.asarray(alpha, dtype=float))
+    d = np.zeros((alpha.shape[0], dim))
+    d[:, 0] = np.cos(alpha)
+    d[:, 1] = np.sin(alpha)
+    return d
+
+
+def push_time(model, crouch, alpha, speed) -> np.ndarray:
+    """Duration of the set point's push (B,), s: from the pelvis ``crouch`` (dim,) along the
+    line at elevation ``alpha`` with constant acceleration to ``speed`` where the legs extend
+    (:meth:`~.model.RigModel.extension_distance` e): t = 2 e / v. ``alpha`` and ``speed``
+    are scalars or (B,).
+
+    >>> import jumplab as jl
+    >>> from jumplab.controller.model import rig_model
+    >>> model = rig_model(jl.humanoid_2d())
+    >>> t = push_time(model, model.standing_pelvis - [0.0, 0.15], 1.2, [2.0, 4.0])
+    >>> bool(np.isclose(t[0], 2.0 * t[1]))
+    True
+    """
+    alpha, speed = np.broadcast_arrays(np.atleast_1d(np.asarray(alpha, dtype=float)),
+                                       np.atleast_1d(np.asarray(speed, dtype=float)))
+    crouch = np.asarray(crouch, dtype=float)
+    d = push_direction(alpha, crouch.shape[0])
+    ext = model.extension_distance(np.broadcast_to(crouch, d.shape), d)
+    return 2.0 * ext / np.maximum(speed, 1e-3)
+
+
 def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
                    lean_end=None, t_takeoff=None, t_touchdown=None, air=None, absorb=None,
                    absorb_time=ABSORB_TIME) -> Schedule:
@@ -265,11 +296,8 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
                            f"lengths {sorted(set(sizes))}") from exc
     per = {k: np.broadcast_to(v, (b,)) for k, v in per.items()}
     lean, alpha, speed, lean_end = (per[k] for k in ("lean", "alpha", "speed", "lean_end"))
-    d = np.zeros((b, dim))
-    d[:, 0] = np.cos(alpha)
-    d[:, 1] = np.sin(alpha)
-    ext = model.extension_distance(np.broadcast_to(crouch, (b, dim)), d)
-    t_push = 2.0 * ext / np.maximum(speed, 1e-3)
+    d = push_direction(alpha, dim)
+    t_push = push_time(model, crouch, alpha, speed)
     w = smoothstep(t / t_windup)                                     # (n,)
     pel = model.standing_pelvis + w[:, None] * (crouch - model.standing_pelvis)
     u = np.clip(t[None, :] - t_windup, 0.0, t_push[:, None])         # (B, n)

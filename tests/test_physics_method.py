@@ -295,6 +295,31 @@ def test_the_plan_runs_blas_on_one_thread_and_gives_the_rest_back(rig, monkeypat
     assert after == before
 
 
+def test_takeoff_runs_that_stop_early_and_run_on_find_the_whole_runs_takeoffs(rig,
+                                                                          monkeypatch):
+    # the takeoff runs stop after TAKEOFF_FIRST push times; the candidates that have not
+    # flown yet run on from their state: the same takeoffs as whole runs, to round-off
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    model = rig_model(rig)
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
+    times = np.arange(1400) * runner.dt
+    u = np.array([[0.1, 3.0, 0.3], [0.1, 3.6, 0.3], [0.1, 3.0, 0.0], [0.2, 4.0, 0.3]])
+    s0 = runner.initial_state(rig.rest_pose())
+    out = {}
+    for first in (1.5, 1.1, 0.2):
+        monkeypatch.setattr(ea, "TAKEOFF_FIRST", first)
+        out[first] = ea.takeoffs(runner, model, s0, times, crouch, 0.4, u)
+    assert np.all(np.isfinite(out[1.5][0]))
+    for first in (1.1, 0.2):
+        np.testing.assert_array_equal(out[first][0], out[1.5][0])
+        for a, b in zip(out[first][1:], out[1.5][1:], strict=True):
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
+
+
 @pytest.mark.parametrize("dim", [2, 3])
 def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(dim):
     # the aim and the landing choice build one schedule per batch: every candidate must get

@@ -64,6 +64,14 @@ STEEP_DIMS = (2,)
 #: for 20-40 ms first (measured on a 0.7 m target, where the jump's "flight" was a 34 ms skip
 #: followed by the rest of the push).
 MIN_AIR = 0.1
+#: The takeoff runs stop this many push times (the set point's) plus :data:`MIN_AIR` after the
+#: windup, and the candidates that have not flown by then run on to 1.5 push times. On 780
+#: takeoff runs of ten 2D plans a takeoff came at up to 1.49 push times, but at 1.03 in the
+#: median and before 1.1 in 80 %. The runs that flew in time are the same runs as before;
+#: the others continue by round-off apart (the solver's warm start does not cross the stop).
+#: On 80 2D benchmark targets every jump landed as with whole runs, with 10 % fewer
+#: takeoff steps.
+TAKEOFF_FIRST = 1.1
 #: Shortest air time the physics method plans by itself, s (three :data:`MIN_AIR`): the
 #: least-speed rule gives a target 2-15 cm ahead a hop of 0.13-0.19 s, too short for the
 #: aim to tell a flight from a skip of the feet (such targets were refused or missed by
@@ -200,25 +208,38 @@ def takeoffs(runner, model, state0, times, win, tw, u):
     did not take off."""
     sched = commands_schedule(model, times, win, tw, u)
     k_w = int(round(tw / runner.dt))
-    n_end = k_w + int(np.ceil((1.5 * float(sched.t_push.max()) + 0.1) / runner.dt))
+    t_push = float(sched.t_push.max())
+    n_end = k_w + int(np.ceil((1.5 * t_push + MIN_AIR) / runner.dt))
+    n_first = min(n_end, k_w + int(np.ceil((TAKEOFF_FIRST * t_push + MIN_AIR) / runner.dt)))
     ctrl = runner.controls(sched.angles, times, np.inf)[:, :n_end]
-    run = runner.run(state0, ctrl, share=True)      # candidates of one crouch share its windup
+    # candidates of one crouch share its windup; the runs stop once most have flown, and
+    # those that have not are run on from where they are
+    run = runner.run(state0, ctrl[:, :n_first], share=True)
     b = ctrl.shape[0]
+    ks = [first_flight(run.touching[i], runner.dt, k_w) for i in range(b)]
+    late = [i for i, k in enumerate(ks) if k is None]
+    runs = {i: (run, i) for i in range(b)}
+    if late and n_first < n_end:
+        more = run.take(late).joined(runner.run(run.state[late, -1], ctrl[late, n_first:]),
+                                     axis=1)
+        for j, i in enumerate(late):
+            runs[i] = (more, j)
+            ks[i] = first_flight(more.touching[j], runner.dt, k_w)
     t_off = np.full(b, np.nan)
     c0 = np.full((b, model.dim), np.nan)
     v0 = np.full((b, model.dim), np.nan)
     lz = np.full(b, np.nan)
-    flew, steps = [], []
-    for i in range(b):
-        k = first_flight(run.touching[i], runner.dt, k_w)
+    flew, states = [], []
+    for i, k in enumerate(ks):
         if k is not None:
+            r, j = runs[i]
             t_off[i] = times[k]
-            c0[i] = run.com[i, k]
-            v0[i] = run.com_velocity[i, k]
+            c0[i] = r.com[j, k]
+            v0[i] = r.com_velocity[j, k]
             flew.append(i)
-            steps.append(k - 1)
+            states.append(r.state[j, k - 1])
     if flew:                                 # one batched momentum for every takeoff
-        lz[flew] = angular_momentum(runner, run.state[flew, steps])
+        lz[flew] = angular_momentum(runner, np.array(states))
     return t_off, c0, v0, lz
 
 

@@ -320,6 +320,36 @@ def test_takeoff_runs_that_stop_early_and_run_on_find_the_whole_runs_takeoffs(ri
             np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
 
 
+def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
+    # the shots stop after the push and go on in the air a chunk at a time until they come
+    # down: in flight nothing is carried across a stop, so the touchdown state is the whole
+    # run's, bit for bit
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    model = rig_model(rig)
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
+    times = np.arange(2200) * runner.dt
+    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.1, 3.0, 0.2, ea.ALPHA]])
+    air = et.flight_pose(rig)
+    s0 = runner.initial_state(rig.rest_pose())
+    tgt = np.array([0.6, 0.0])
+    monkeypatch.setattr(ep, "SHOT_CHUNK", 0.05)
+    shots = ep._shots(runner, model, s0, times, crouch, 0.4, u, tgt, air)
+    t_sw = ep._swing_times(model, crouch, 0.4, u)
+    angles = ea.commands_schedule(model, times, crouch, 0.4, u, t_takeoff=t_sw,
+                                  air=air).angles
+    whole = runner.run(s0, runner.controls(angles, times, np.inf))
+    for i, shot in enumerate(shots):
+        touching = whole.touching[i]
+        k_off = ea.first_flight(touching, runner.dt, 400)
+        k = k_off + 5 + int(np.flatnonzero(touching[k_off + 5:])[0])
+        assert shot.k_td == k and shot.k_td < 0.75 * times.size
+        np.testing.assert_array_equal(shot.state_td, whole.state[i, k - 1])
+
+
 @pytest.mark.parametrize("dim", [2, 3])
 def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(dim):
     # the aim and the landing choice build one schedule per batch: every candidate must get

@@ -170,6 +170,9 @@ PITCH_WANT = 0.0
 PITCH_TOLERANCE = 0.08
 #: Speed-command factors of the aim's first bracket.
 BRACKET = (0.8, 0.93, 1.07, 1.2)
+#: The whole-flight runs go on in the air by chunks of this many seconds until they come
+#: down (:func:`_shots`).
+SHOT_CHUNK = 0.15
 #: Batches of the landing aim at most.
 AIM_ROUNDS = 5
 #: Weighted residual of the takeoff aim that is close enough (m/s; the spin in units of
@@ -608,38 +611,56 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     angles = ea.commands_schedule(model, times, crouch, tw, cmds, t_takeoff=t_sw,
                                   air=air).angles
     k0 = 0 if start is None else int(start[0])
-    run = runner.run(state0 if start is None else start[1],
-                     runner.controls(angles, times, np.inf)[:, k0:])
     k_w = int(round(tw / runner.dt))
-    out = []
-    for i in range(cmds.shape[0]):
-        touching = run.touching[i]
+    ctrl = runner.controls(angles, times, np.inf)[:, k0:]
+    n, dt = ctrl.shape[1], runner.dt
+
+    def flight(touching):
+        """(takeoff step, touchdown step) of a candidate's steps from k0, None when not yet."""
         if k0:
             touching = np.concatenate([np.ones(k0, bool), touching])
             if start[2] is not None:          # the takeoff happened before the start
                 touching[start[2]:k0] = False
-        k_off = ea.first_flight(touching, runner.dt, k_w)
-        if k_off is None:
+        k_off = ea.first_flight(touching, dt, k_w)
+        after = np.flatnonzero(touching[k_off + 5:]) if k_off is not None else []
+        return k_off, (k_off + 5 + int(after[0]) if len(after) else None)
+
+    # run to 1.5 push times (every takeoff has come by then), then on in flight, a chunk at a
+    # time, until each candidate has come down: a run stopped and continued in the air is the
+    # same run (no contact: the solver's warm start has nothing to carry)
+    t_push = float(ea.commands_push_time(model, crouch, cmds).max())
+    m = min(n, max(k_w + int(np.ceil((1.5 * t_push + ea.MIN_AIR) / dt)) - k0, 1))
+    run = runner.run(state0 if start is None else start[1], ctrl[:, :m])
+    runs = [run.take([i]) for i in range(cmds.shape[0])]
+    steps = [flight(r.touching[0]) for r in runs]
+    n_chunk = max(int(round(SHOT_CHUNK / dt)), 1)
+    while m < n and (todo := [i for i, f in enumerate(steps) if f[1] is None]):
+        more = runner.run(np.array([runs[i].state[0, -1] for i in todo]),
+                          ctrl[todo, m:m + n_chunk])
+        for j, i in enumerate(todo):
+            runs[i] = runs[i].joined(more.take([j]), axis=1)
+            steps[i] = flight(runs[i].touching[0])
+        m += n_chunk
+    out = []
+    for i in range(cmds.shape[0]):
+        r = runs[i]
+        k_off, k = steps[i]
+        if k_off is None or k is None:
             out.append(None)
             continue
-        after = np.flatnonzero(touching[k_off + 5:])
-        if not after.size:
-            out.append(None)
-            continue
-        k = k_off + 5 + int(after[0])
-        state = run.state[i, k - 1 - k0]
-        k_sw = int(round(t_sw[i] / runner.dt))
+        state = r.state[0, k - 1 - k0]
+        k_sw = int(round(t_sw[i] / dt))
         if k_sw > k:         # a slow push that is still on when the feet come down again
             out.append(None)
             continue
         state_sw = (state0 if start is None else start[1]) if k_sw <= k0 else \
-            run.state[i, k_sw - 1 - k0]
+            r.state[0, k_sw - 1 - k0]
         pose = runner.em.pose(_state_qpos(runner, state))
         landing = balance_centroid(model.rig, *pose)
         miss = landing - tgt
         miss[1] = 0.0
-        c_off = run.com[i, k_off - k0] if k_off >= k0 else start[3][0]
-        v_off = run.com_velocity[i, k_off - k0] if k_off >= k0 else start[3][1]
+        c_off = r.com[0, k_off - k0] if k_off >= k0 else start[3][0]
+        v_off = r.com_velocity[0, k_off - k0] if k_off >= k0 else start[3][1]
         out.append(_Shot(cmds[i].copy(), float(times[k_off]), np.array(c_off),
                          np.array(v_off), k, landing, state.copy(), float(_pitch(pose[2])),
                          float(np.linalg.norm(miss)), k_sw=k_sw, state_sw=state_sw.copy()))

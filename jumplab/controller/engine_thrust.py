@@ -66,23 +66,6 @@ STAND_TIME = 0.6
 IK_STEP = 0.005
 #: Threads of the batched rollouts (the machine's cores, at most 8).
 THREADS = max(1, min(8, os.cpu_count() or 1))
-
-
-@contextlib.contextmanager
-def one_blas_thread():
-    """Numpy's and scipy's BLAS on one thread while the block (or decorated function) runs.
-
-    The rollouts' threads need every core. OpenBLAS's workers keep spinning for a while after
-    a multithreaded call, and the aim's small fits run between its rollouts, so one core was
-    taken by an idle BLAS worker: on a two-core machine a batch of two takeoff runs in a 2D
-    plan went at 12.4 µs a step, against 6.4 µs for the same batch run alone, and ten 2D
-    plans took 16.3 s with one BLAS thread against 19.7 s without. The fits are 3x3 and
-    12x4: one BLAS thread loses nothing there."""
-    import scipy.linalg  # noqa: F401  (scipy's own BLAS, loaded now so that it is limited too)
-    from threadpoolctl import threadpool_limits
-
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
 #: Fewest first steps (about 0.1 s) two candidates' controls must share to be simulated once
 #: (:meth:`EngineRunner.run` with ``share=True``).
 SHARED_STEPS = 100
@@ -376,6 +359,23 @@ class Run:
         on from where this one ends (``axis=1``)."""
         return Run(*(np.concatenate([getattr(self, f.name), getattr(other, f.name)], axis)
                      for f in dataclasses.fields(self)))
+
+
+@contextlib.contextmanager
+def one_blas_thread():
+    """Numpy's and scipy's BLAS on one thread while the block (or decorated function) runs.
+
+    The rollouts' threads need every core. OpenBLAS's workers keep spinning for a while after
+    a multithreaded call, and the aim's small fits run between its rollouts, so one core was
+    taken by an idle BLAS worker: on a two-core machine a batch of two takeoff runs in a 2D
+    plan went at 12.4 µs a step, against 6.4 µs for the same batch run alone, and ten 2D
+    plans took 16.3 s with one BLAS thread against 19.7 s without. The fits are 3x3 and
+    12x4: one BLAS thread loses nothing there."""
+    import scipy.linalg  # noqa: F401  (scipy's own BLAS, loaded now so that it is limited too)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
 
 
 class EngineRunner:

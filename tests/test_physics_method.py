@@ -145,6 +145,19 @@ def test_each_feedback_round_runs_on_the_candidate_it_kept(rig, monkeypatch):
     assert later == [(1, n_c), (8, n_h)] * 7, later
 
 
+def test_controls_of_a_window_are_those_rows_of_the_whole(rig):
+    from jumplab.controller import engine_thrust as et
+
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    rng = np.random.default_rng(3)
+    times = np.arange(300) * runner.dt
+    angles = rng.normal(size=(2, 300, rig.n_dof))
+    whole = runner.controls(angles, times, times[200])
+    for start, stop in ((0, 120), (50, 260), (180, None), (250, 300)):
+        part = runner.controls(angles, times, times[200], start=start, stop=stop)
+        np.testing.assert_array_equal(part, whole[:, start:stop])
+
+
 def test_a_run_continued_from_its_last_state_is_the_whole_run_to_round_off(rig):
     from jumplab.controller import engine_thrust as et
 

@@ -206,12 +206,14 @@ def takeoffs(runner, model, state0, times, win, tw, u):
 
     Returns (t_off (B,), c0 (B, dim), v0 (B, dim), L (B,)); NaN rows for a candidate that
     did not take off."""
-    sched = commands_schedule(model, times, win, tw, u)
     k_w = int(round(tw / runner.dt))
-    t_push = float(sched.t_push.max())
+    t_push = float(commands_push_time(model, win, u).max())
     n_end = k_w + int(np.ceil((1.5 * t_push + MIN_AIR) / runner.dt))
     n_first = min(n_end, k_w + int(np.ceil((TAKEOFF_FIRST * t_push + MIN_AIR) / runner.dt)))
-    ctrl = runner.controls(sched.angles, times, np.inf)[:, :n_end]
+    # the set points up to the run's end (and one step on, for the last rate): the schedule
+    # of each step depends on its time alone, after the push's end
+    sched = commands_schedule(model, times[:n_end + 1], win, tw, u)
+    ctrl = runner.controls(sched.angles, times[:n_end + 1], np.inf, stop=n_end)
     # candidates of one crouch share its windup; the runs stop once most have flown, and
     # those that have not are run on from where they are
     run = runner.run(state0, ctrl[:, :n_first], share=True)

@@ -612,7 +612,7 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
                                   air=air).angles
     k0 = 0 if start is None else int(start[0])
     k_w = int(round(tw / runner.dt))
-    ctrl = runner.controls(angles, times, np.inf)[:, k0:]
+    ctrl = runner.controls(angles, times, np.inf, start=k0)
     n, dt = ctrl.shape[1], runner.dt
 
     def flight(touching):
@@ -937,7 +937,8 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
         for i in np.flatnonzero(step):
             angles[i] += _step_offsets(rig, times, t_td, step[i], stance[i])
         angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
-        ctrl = runner.controls(angles, times, float(times[-1]))[:, k_td:k_td + n_choice]
+        ctrl = runner.controls(angles, times, float(times[-1]), start=k_td,
+                               stop=k_td + n_choice)
         fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))
         return angles, fell, margin, speed
 

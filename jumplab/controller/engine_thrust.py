@@ -413,10 +413,19 @@ class EngineRunner:
         mujoco.mj_getState(self.model, data, out, mujoco.mjtState.mjSTATE_FULLPHYSICS)
         return out
 
-    def controls(self, angles: np.ndarray, times: np.ndarray, t_end: float) -> np.ndarray:
+    def controls(self, angles: np.ndarray, times: np.ndarray, t_end: float, start: int = 0,
+                 stop: int | None = None) -> np.ndarray:
         """Actuator controls (B, n, nu) tracking set points (B, n, n_dof) at step ``times``
         with their forward-difference rates, 0 from ``t_end`` on, exactly as
-        :func:`jumplab.physics.simulation.simulate` builds them from a reference."""
+        :func:`jumplab.physics.simulation.simulate` builds them from a reference; of steps
+        ``start`` to ``stop`` only when given (the same rows, computed from those steps and
+        the next)."""
+        n = angles.shape[1]
+        stop = n if stop is None else min(int(stop), n)
+        if start > 0 or stop < n:
+            upto = min(stop + 1, n)
+            return self.controls(angles[:, start:upto], times[start:upto], t_end)[
+                :, :stop - start]
         rate = np.zeros_like(angles)
         rate[:, :-1] = np.diff(angles, axis=1) / np.diff(times)[None, :, None]
         rate[:, -1] = rate[:, -2] if angles.shape[1] > 1 else 0.0

@@ -398,6 +398,9 @@ class EngineRunner:
         s = self.em.sensor
         self._found = np.array([s[c].start for c in self.em.contact_sensors], int)
         self._fy = np.array([s[c].start + 1 for c in self.em.contact_sensors], int)
+        up = mjcf.Y_UP_TO_Z_UP[:, 1]                 # jumplab +y in world components
+        self._up = int(np.argmax(np.abs(up)))
+        self._up_sign = float(up[self._up])
         self._com = np.arange(s["com"].start, s["com"].stop)
         self._vel = np.arange(s["com_velocity"].start, s["com_velocity"].stop)
         self.nstate = mujoco.mj_stateSize(self.model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
@@ -479,8 +482,8 @@ class EngineRunner:
         touching = (sens[..., self._found] > 0).any(-1)
         com = em.from_world(sens[..., self._com])
         vel = em.from_world(sens[..., self._vel])
-        fy = em.from_world(np.stack([sens[..., self._fy], sens[..., self._fy + 1],
-                                     sens[..., self._fy + 2]], -1))[..., 1].sum(-1)
+        # the feet's vertical forces alone: jumplab's +y is one world axis (from_world)
+        fy = self._up_sign * sens[..., self._fy + self._up].sum(-1)
         return Run(state, touching, com, vel, fy)
 
 

@@ -216,30 +216,23 @@ def takeoffs(runner, model, state0, times, win, tw, u):
     ctrl = runner.controls(sched.angles, times[:n_end + 1], np.inf, stop=n_end)
     # candidates of one crouch share its windup; the runs stop once most have flown, and
     # those that have not are run on from where they are
-    run = runner.run(state0, ctrl[:, :n_first], share=True)
+    runs = runner.run_until(state0, ctrl, n_first, n_end - n_first,
+                            lambda r: first_flight(r.touching[0], runner.dt, k_w) is not None,
+                            share=True)
     b = ctrl.shape[0]
-    ks = [first_flight(run.touching[i], runner.dt, k_w) for i in range(b)]
-    late = [i for i, k in enumerate(ks) if k is None]
-    runs = {i: (run, i) for i in range(b)}
-    if late and n_first < n_end:
-        more = run.take(late).joined(runner.run(run.state[late, -1], ctrl[late, n_first:]),
-                                     axis=1)
-        for j, i in enumerate(late):
-            runs[i] = (more, j)
-            ks[i] = first_flight(more.touching[j], runner.dt, k_w)
     t_off = np.full(b, np.nan)
     c0 = np.full((b, model.dim), np.nan)
     v0 = np.full((b, model.dim), np.nan)
     lz = np.full(b, np.nan)
     flew, states = [], []
-    for i, k in enumerate(ks):
+    for i, r in enumerate(runs):
+        k = first_flight(r.touching[0], runner.dt, k_w)
         if k is not None:
-            r, j = runs[i]
             t_off[i] = times[k]
-            c0[i] = r.com[j, k]
-            v0[i] = r.com_velocity[j, k]
+            c0[i] = r.com[0, k]
+            v0[i] = r.com_velocity[0, k]
             flew.append(i)
-            states.append(r.state[j, k - 1])
+            states.append(r.state[0, k - 1])
     if flew:                                 # one batched momentum for every takeoff
         lz[flew] = angular_momentum(runner, np.array(states))
     return t_off, c0, v0, lz

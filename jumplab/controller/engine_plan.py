@@ -613,7 +613,7 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     k0 = 0 if start is None else int(start[0])
     k_w = int(round(tw / runner.dt))
     ctrl = runner.controls(angles, times, np.inf, start=k0)
-    n, dt = ctrl.shape[1], runner.dt
+    dt = runner.dt
 
     def flight(touching):
         """(takeoff step, touchdown step) of a candidate's steps from k0, None when not yet."""
@@ -629,18 +629,11 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
     # time, until each candidate has come down: a run stopped and continued in the air is the
     # same run (no contact: the solver's warm start has nothing to carry)
     t_push = float(ea.commands_push_time(model, crouch, cmds).max())
-    m = min(n, max(k_w + int(np.ceil((1.5 * t_push + ea.MIN_AIR) / dt)) - k0, 1))
-    run = runner.run(state0 if start is None else start[1], ctrl[:, :m])
-    runs = [run.take([i]) for i in range(cmds.shape[0])]
+    runs = runner.run_until(state0 if start is None else start[1], ctrl,
+                            k_w + int(np.ceil((1.5 * t_push + ea.MIN_AIR) / dt)) - k0,
+                            max(int(round(SHOT_CHUNK / dt)), 1),
+                            lambda r: flight(r.touching[0])[1] is not None)
     steps = [flight(r.touching[0]) for r in runs]
-    n_chunk = max(int(round(SHOT_CHUNK / dt)), 1)
-    while m < n and (todo := [i for i, f in enumerate(steps) if f[1] is None]):
-        more = runner.run(np.array([runs[i].state[0, -1] for i in todo]),
-                          ctrl[todo, m:m + n_chunk])
-        for j, i in enumerate(todo):
-            runs[i] = runs[i].joined(more.take([j]), axis=1)
-            steps[i] = flight(runs[i].touching[0])
-        m += n_chunk
     out = []
     for i in range(cmds.shape[0]):
         r = runs[i]

@@ -465,6 +465,28 @@ class EngineRunner:
             state[tails, split:], sens[tails, split:] = st_t, se_t
         return self._record(state, sens)
 
+    def run_until(self, state0: np.ndarray, control: np.ndarray, first: int, chunk: int,
+                  done, *, share: bool = False) -> list[Run]:
+        """Runs that stop once they have what they are for: the batch is rolled out for its
+        ``first`` steps (:meth:`run`, ``share`` as there), then the candidates for which
+        ``done(run)`` (a one-candidate :class:`Run` from the start) is false run on from
+        their last state, ``chunk`` steps at a time, to the end of ``control`` at most.
+        Returns one one-candidate :class:`Run` per candidate, each of its own length.
+
+        A continued run starts without the solver's warm start: in the air (no contact) it
+        is the whole run bit for bit, in contact the same to round-off."""
+        n = control.shape[1]
+        m = min(n, max(int(first), 1))
+        run = self.run(state0, control[:, :m], share=share)
+        runs = [run.take([i]) for i in range(control.shape[0])]
+        while m < n and (todo := [i for i, r in enumerate(runs) if not done(r)]):
+            more = self.run(np.array([runs[i].state[0, -1] for i in todo]),
+                            control[todo, m:m + chunk])
+            for j, i in enumerate(todo):
+                runs[i] = runs[i].joined(more.take([j]), axis=1)
+            m += chunk
+        return runs
+
     def _rollout(self, s0: np.ndarray, control: np.ndarray):
         from mujoco import rollout
 

@@ -336,7 +336,7 @@ def test_takeoff_runs_that_stop_early_and_run_on_find_the_whole_runs_takeoffs(ri
 def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
     # the shots stop after the push and go on in the air a chunk at a time until they come
     # down: in flight nothing is carried across a stop, so the touchdown state is the whole
-    # run's, bit for bit
+    # run's, bit for bit (two leans: shots of one lean would share their windup's run)
     from jumplab.controller import engine_aim as ea
     from jumplab.controller import engine_thrust as et
     from jumplab.controller.model import rig_model
@@ -345,7 +345,7 @@ def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
     runner = et.engine_runner(rig, 9.81, 60.0)
     crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
     times = np.arange(2200) * runner.dt
-    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.1, 3.0, 0.2, ea.ALPHA]])
+    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.15, 3.0, 0.2, ea.ALPHA]])
     air = et.flight_pose(rig)
     s0 = runner.initial_state(rig.rest_pose())
     tgt = np.array([0.6, 0.0])
@@ -361,6 +361,65 @@ def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
         k = k_off + 5 + int(np.flatnonzero(touching[k_off + 5:])[0])
         assert shot.k_td == k and shot.k_td < 0.75 * times.size
         np.testing.assert_array_equal(shot.state_td, whole.state[i, k - 1])
+
+
+def test_a_shot_goes_on_from_its_takeoff_run_where_the_legs_come_forward(rig):
+    # the takeoff aim's whole-flight shot of a command it has run starts from that takeoff
+    # run's state at the swing's start (the runs are the same up to there): the same
+    # takeoff, the same touchdown step and state as the shot from rest, to round-off
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    model = rig_model(rig)
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
+    times = np.arange(2200) * runner.dt
+    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.1, 3.0, 0.2, ea.ALPHA]])
+    air = et.flight_pose(rig)
+    s0 = runner.initial_state(rig.rest_pose())
+    tgt = np.array([0.6, 0.0])
+    t_sw = ep._swing_times(model, crouch, 0.4, u)
+    out = ea.takeoffs(runner, model, s0, times, crouch, 0.4, u, swing=t_sw)
+    assert len(out) == 5 and all(st is not None for st in out[4])
+    whole = ep._shots(runner, model, s0, times, crouch, 0.4, u, tgt, air)
+    for i in range(2):
+        k_s, state = out[4][i]
+        assert ea.swing_start(times, t_sw[i]) == k_s
+        assert times[k_s] <= t_sw[i] < times[k_s + 1]
+        start = ep._takeoff_start(runner, tuple(o[i] for o in out))
+        assert start[0] == k_s
+        shot = ep._shots(runner, model, s0, times, crouch, 0.4, u[i:i + 1], tgt, air,
+                         start)[0]
+        assert shot.takeoff_time == whole[i].takeoff_time == out[0][i]
+        assert shot.k_td == whole[i].k_td and shot.k_sw == whole[i].k_sw
+        np.testing.assert_allclose(shot.state_td, whole[i].state_td, rtol=0, atol=1e-7)
+        np.testing.assert_allclose(shot.landing, whole[i].landing, rtol=0, atol=1e-7)
+        np.testing.assert_allclose(shot.takeoff_velocity, whole[i].takeoff_velocity,
+                                   rtol=0, atol=1e-7)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_rows_of_a_schedule_are_those_of_the_whole_schedule(dim):
+    # the landing choice computes its candidates' set points for the steps it simulates
+    # alone: they must be the whole schedule's rows, bit for bit
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+    from jumplab.controller.model import rig_model
+
+    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
+    model = rig_model(rig)
+    crouch = ea.Crouch(model.standing_pelvis - 0.15 * np.eye(dim)[1], 0.3, float(ea.ALPHA))
+    times = np.arange(1500) * 1e-3
+    u = np.array([[0.1, 3.0, 0.3, 1.2], [0.2, 2.2, 0.0, 1.3]])
+    absorb = et.absorb_pose(model, [0.12, 0.25], [0.0, -0.3])
+    kw = dict(t_takeoff=np.array([0.7, 0.75]), t_touchdown=1.1, absorb=absorb,
+              absorb_time=np.array([0.15, 0.3]))
+    whole = ea.commands_schedule(model, times, crouch, 0.4, u, **kw)
+    for rows in (slice(1100, 1301), slice(300, 700), slice(1400, 1500)):
+        part = ea.commands_schedule(model, times, crouch, 0.4, u, rows=rows, **kw)
+        np.testing.assert_array_equal(part.times, times[rows])
+        np.testing.assert_array_equal(part.angles, whole.angles[:, rows])
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -201,11 +201,28 @@ def commands_push_time(model, win, u) -> np.ndarray:
     return et.push_time(model, win.pelvis, alpha, u[:, 1])
 
 
-def takeoffs(runner, model, state0, times, win, tw, u):
+def swing_start(times, t_swing) -> int:
+    """The step from which a run whose legs come forward at ``t_swing`` (s) differs from the
+    same push without the swing, of step ``times`` (n,): the swing's set points leave the
+    push's after ``t_swing``, and a step's control reads the next step's set point (its
+    rate), so the controls before this step are the push's alone.
+
+    >>> swing_start(np.arange(10) * 0.1, 0.45)
+    3
+    """
+    return int(np.searchsorted(times, t_swing, side="right")) - 1
+
+
+def takeoffs(runner, model, state0, times, win, tw, u, *, swing=None):
     """Run candidates ``u`` (B, 3) from rest to shortly after their takeoff.
 
     Returns (t_off (B,), c0 (B, dim), v0 (B, dim), L (B,)); NaN rows for a candidate that
-    did not take off."""
+    did not take off. With ``swing`` (B,), the times (s) at which each candidate's legs
+    would come forward, also a list of B (step, state): the engine state from which a run of
+    the same push with that swing goes on (:func:`swing_start`; the run is the same up to
+    there), or None where the takeoff run does not tell it whole (no takeoff, or a flight
+    that began more than :data:`MIN_AIR` before the swing, whose contacts in between the
+    run alone records)."""
     k_w = int(round(tw / runner.dt))
     t_push = float(commands_push_time(model, win, u).max())
     n_end = k_w + int(np.ceil((1.5 * t_push + MIN_AIR) / runner.dt))
@@ -225,6 +242,8 @@ def takeoffs(runner, model, state0, times, win, tw, u):
     v0 = np.full((b, model.dim), np.nan)
     lz = np.full(b, np.nan)
     flew, states = [], []
+    starts = [None] * b
+    min_air = max(int(round(MIN_AIR / runner.dt)), 1)
     for i, r in enumerate(runs):
         k = first_flight(r.touching[0], runner.dt, k_w)
         if k is not None:
@@ -233,8 +252,14 @@ def takeoffs(runner, model, state0, times, win, tw, u):
             v0[i] = r.com_velocity[0, k]
             flew.append(i)
             states.append(r.state[0, k - 1])
+            if swing is not None:
+                k_s = swing_start(times, float(swing[i]))
+                if 0 < k_s <= r.state.shape[1] and k_s <= k + min_air:
+                    starts[i] = (k_s, r.state[0, k_s - 1].copy())
     if flew:                                 # one batched momentum for every takeoff
         lz[flew] = angular_momentum(runner, np.array(states))
+    if swing is not None:
+        return t_off, c0, v0, lz, starts
     return t_off, c0, v0, lz
 
 

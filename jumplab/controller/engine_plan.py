@@ -627,12 +627,14 @@ def _shots(runner, model, state0, times, crouch, tw, cmds, tgt, air, start=None,
 
     # run to 1.5 push times (every takeoff has come by then), then on in flight, a chunk at a
     # time, until each candidate has come down: a run stopped and continued in the air is the
-    # same run (no contact: the solver's warm start has nothing to carry)
+    # same run (no contact: the solver's warm start has nothing to carry). Shots from rest
+    # with one lean share their windup (EngineRunner.run)
     t_push = float(ea.commands_push_time(model, crouch, cmds).max())
     runs = runner.run_until(state0 if start is None else start[1], ctrl,
                             k_w + int(np.ceil((1.5 * t_push + ea.MIN_AIR) / dt)) - k0,
                             max(int(round(SHOT_CHUNK / dt)), 1),
-                            lambda r: flight(r.touching[0])[1] is not None)
+                            lambda r: flight(r.touching[0])[1] is not None,
+                            share=start is None)
     steps = [flight(r.touching[0]) for r in runs]
     out = []
     for i in range(cmds.shape[0]):
@@ -724,7 +726,8 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         keys = [tuple(float(x) for x in c) for c in cmds]
         todo = [i for i, k in enumerate(keys) if k not in memo]
         if todo:
-            out = ea.takeoffs(runner, model, state0, times, crouch, tw, cmds[todo])
+            out = ea.takeoffs(runner, model, state0, times, crouch, tw, cmds[todo],
+                              swing=_swing_times(model, crouch, tw, cmds[todo]))
             for j, i in enumerate(todo):
                 memo[keys[i]] = tuple(o[j] for o in out)
             runs += len(todo)
@@ -747,6 +750,19 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
     if best is None:
         return None, None, None, runs, rnd, seen
     return best[0], best[1], best[2], runs, rnd, seen
+
+
+def _takeoff_start(runner, takeoff):
+    """A whole-flight shot's start from its takeoff run (a memo entry of
+    :func:`_aim_takeoff`: takeoff time, CoM, velocity, momentum and the swing's start), as
+    :func:`_shots` takes it, or None (run from rest) when there is none or the takeoff run
+    does not tell it."""
+    if takeoff is None or takeoff[4] is None:
+        return None
+    t_off, c_off, v_off, _, start = takeoff
+    k_s, state = start
+    k_off = int(round(float(t_off) / runner.dt))
+    return k_s, state, (k_off if k_off < k_s else None), (c_off, v_off)
 
 
 def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air, offset,
@@ -780,6 +796,7 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
         if u_new is not None:
             u = u_new
             shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
+                          _takeoff_start(runner, memo.get(tuple(float(x) for x in u))),
                           trace=trace, phase="takeoff aim")[0]
             runs += 1
         if shot is None and best is None:
@@ -921,36 +938,47 @@ def _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air
     t_sw = _swing_times(model, crouch, tw, aim_r.commands)
     n_choice = int(round(CHOICE_TIME / runner.dt)) + 1
 
-    def simulate(cands):
-        depth, lean, ta, step, stance = np.array(cands, float).T
-        absorb = et.absorb_pose(model, depth, lean)
+    def set_points(cands, absorb, rows=slice(None)):
+        """The candidates' set points (B, m, n_dof) at the steps ``rows`` of ``times``."""
+        _, _, ta, step, stance = np.array(cands, float).T
         angles = ea.commands_schedule(model, times, crouch, tw, aim_r.commands, t_takeoff=t_sw,
                                       t_touchdown=t_td, air=air, absorb=absorb,
-                                      absorb_time=ta).angles
+                                      absorb_time=ta, rows=rows).angles
         for i in np.flatnonzero(step):
-            angles[i] += _step_offsets(rig, times, t_td, step[i], stance[i])
-        angles = np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
-        ctrl = runner.controls(angles, times, float(times[-1]), start=k_td,
-                               stop=k_td + n_choice)
+            angles[i] += _step_offsets(rig, times[rows], t_td, step[i], stance[i])
+        return np.clip(angles, rig.limits[:, 0], rig.limits[:, 1])
+
+    # the candidates run CHOICE_TIME from the touchdown: their set points are computed for
+    # those steps (and one more, for the last rate) alone, the whole clock's only for the
+    # landings the choice returns
+    window = slice(k_td, min(times.shape[0], k_td + n_choice + 1))
+
+    def simulate(cands):
+        depth, lean = np.array(cands, float).T[:2]
+        absorb = et.absorb_pose(model, depth, lean)
+        angles = set_points(cands, absorb, window)
+        ctrl = runner.controls(angles, times[window], float(times[-1]))[:, :n_choice]
         fell, margin, _, speed, _ = _landing_outcome(runner, model, runner.run(state_td, ctrl))
-        return angles, fell, margin, speed
+        return absorb, fell, margin, speed
 
     cands = tuple(c + (0.0, 0.0) for c in LANDING_CANDIDATES)
-    angles, fell, margin, speed = simulate(cands)
+    absorb, fell, margin, speed = simulate(cands)
     ok = ~fell & (margin > 0)
     if not ok.any() and STEP_CANDIDATES and rig.dim in STEP_DIMS:
         more = simulate(STEP_CANDIDATES)
         cands = cands + STEP_CANDIDATES
-        angles, fell, margin, speed = (np.concatenate([a, b]) for a, b in
-                                       zip((angles, fell, margin, speed), more, strict=True))
+        absorb, fell, margin, speed = (np.concatenate([a, b]) for a, b in
+                                       zip((absorb, fell, margin, speed), more, strict=True))
         ok = ~fell & (margin > 0)
     cost = -margin + 0.2 * speed + STEP_COST * np.array([c[3] != 0 for c in cands])
     # the ones that end over the feet first, then the ones that stay up, then the rest
     score = np.where(ok, cost, np.where(~fell, 1e3 + cost, 1e6 - margin))
+    best = np.argsort(score, kind="stable")[:LANDING_TRIES]
+    angles = set_points([cands[i] for i in best], absorb[best])
     out = []
-    for i in np.argsort(score, kind="stable")[:LANDING_TRIES]:
+    for j, i in enumerate(best):
         d, lean, ta, step, stance = cands[i]
-        out.append((angles[i], EngineLanding(float(d), float(lean), float(ta), bool(ok[i]),
+        out.append((angles[j], EngineLanding(float(d), float(lean), float(ta), bool(ok[i]),
                                              bool(fell[i]), len(cands), step=float(step),
                                              step_stance=float(stance))))
     return out

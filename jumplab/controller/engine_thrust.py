@@ -214,7 +214,7 @@ def push_time(model, crouch, alpha, speed) -> np.ndarray:
 
 def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
                    lean_end=None, t_takeoff=None, t_touchdown=None, air=None, absorb=None,
-                   absorb_time=ABSORB_TIME) -> Schedule:
+                   absorb_time=ABSORB_TIME, rows=None) -> Schedule:
     """Set points at step ``times`` (n,) for a batch of B candidates.
 
     Every per-candidate argument is a scalar (the same for all) or has shape (B,) (poses
@@ -241,6 +241,10 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
         Absorbing crouch (default :func:`absorb_pose` at 0.15 m).
     absorb_time : float or array_like, shape (B,)
         Time over which the landing blends into the absorbing crouch, s.
+    rows : slice, optional
+        Only these steps of ``times`` (the schedule's ``times`` and ``angles`` are theirs):
+        the same rows as the whole schedule's, bit for bit (the seed's IK still runs on the
+        whole clock's coarse steps; everything after it is a function of the step's time).
 
     Each candidate's seed IK runs on its own coarse clock (every :data:`IK_STEP` to the end
     of its push), once per distinct push: a batch gives each candidate the set points it
@@ -300,8 +304,10 @@ def build_schedule(model, times, *, crouch, lean, t_windup: float, alpha, speed,
     qc, _, _ = model.plant(np.concatenate([pel[i, c] for i, c in nodes]),
                            np.concatenate([lean_t[i, c] for i, c in nodes]))
     ends = np.cumsum([c.size for c in coarse])[:-1]
-    q_push = np.empty((first.size, n, rig.n_dof))
-    steps = np.arange(n)
+    rows = slice(None) if rows is None else rows
+    steps = np.arange(n)[rows]
+    t, w, up0 = t[rows], w[rows], up0[:, rows]
+    q_push = np.empty((first.size, steps.size, rig.n_dof))
     for r, (c, qr) in enumerate(zip(coarse, np.split(qc, ends), strict=True)):
         for j in range(rig.n_dof):
             q_push[r, :, j] = np.interp(steps, c, qr[:, j])

@@ -93,7 +93,8 @@ def test_the_landing_runs_with_feedback(jump):
     # still), and the offsets they ended with, in radians
     landed = jump.landed
     assert 1 <= landed.feedback_rounds <= 8
-    assert landed.offsets.shape == (4,) and np.all(np.isfinite(landed.offsets))
+    assert landed.offsets.shape == (len(ep.FEEDBACK_JOINTS),)
+    assert np.all(np.isfinite(landed.offsets))
     assert np.all(np.abs(landed.offsets) <= 8 * np.asarray(ep.FEEDBACK_STEPS) + 1e-12)
 
 
@@ -114,7 +115,7 @@ def test_the_feedback_stops_once_the_body_is_predicted_to_stand_still(rig, monke
 def test_each_feedback_round_runs_on_the_candidate_it_kept(rig, monkeypatch):
     # after its first round the feedback does not run the current offsets' candidate again
     # from the round's start: the last round's kept run goes on past its horizon, and only
-    # the eight moved candidates are new
+    # the moved candidates (each joint's offset either way) are new
     from jumplab.controller import engine_thrust as et
 
     args = []
@@ -139,10 +140,11 @@ def test_each_feedback_round_runs_on_the_candidate_it_kept(rig, monkeypatch):
     _, rounds, _ = feedback(*args[0])
     n_h = int(round(ep.FEEDBACK_HORIZON / runner.dt))
     n_c = int(round(ep.FEEDBACK_CHUNK / runner.dt))
+    moved = 2 * len(ep.FEEDBACK_JOINTS)
     assert rounds == 8
-    assert shapes[:2] == [(1, n_h), (8, n_h)]                 # the first round: all nine
+    assert shapes[:2] == [(1, n_h), (moved, n_h)]             # the first round: every one
     later = shapes[2:]
-    assert later == [(1, n_c), (8, n_h)] * 7, later
+    assert later == [(1, n_c), (moved, n_h)] * 7, later
 
 
 def test_controls_of_a_window_are_those_rows_of_the_whole(rig):
@@ -496,12 +498,12 @@ def test_the_recovery_step_swings_one_leg_forward_and_stays_in_a_stride(rig):
 
 
 def test_a_landing_that_cannot_stop_over_its_feet_steps(rig, monkeypatch):
-    # a target 0.65 m ahead: the body lands with its capture point about 0.34 m beyond the
-    # feet's centroid, 0.22 m past the toes. No absorbing crouch ends over the feet, so the
+    # a target 0.62 m ahead: the body lands with its capture point about 0.26 m beyond the
+    # feet's centroid, 0.13 m past the toes. No absorbing crouch ends over the feet, so the
     # landing tries the steps, and takes one: the feet end apart in a stride. (Whether a step
     # stands is the benchmark's measure.) One crouch: the landing is what is tested.
     monkeypatch.setattr(ep, "WINDUP_TRIES", 1)
-    target = (0.65, 0.0)
+    target = (0.62, 0.0)
     jump = jl.plan_jump(rig, target, method="physics")
     assert jump.landed.step > 0, jump.landed
     assert jump.landed.candidates == len(ep.LANDING_CANDIDATES) + len(ep.STEP_CANDIDATES)

@@ -52,8 +52,8 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    heels), recovery steps forward are simulated too (:func:`_step_offsets`, 2D), and the
    body may end standing in a stride. Then the landing runs with feedback
    (:func:`_landing_feedback`, a receding horizon): every :data:`FEEDBACK_CHUNK` s the engine
-   predicts, from the body's state, the crouch with set-point offsets of the ankles, knees,
-   hips and spine moved either way, and the one whose capture point ends deepest inside the
+   predicts, from the body's state, the crouch with set-point offsets of the ankles, knees
+   and hips moved either way, and the one whose capture point ends deepest inside the
    feet (still, upright, not fallen) is kept for the next chunk, until the body as it is
    is predicted to stand still. The kept controls are
    replayed in the official run. When that run does not end standing balanced, the next
@@ -201,11 +201,18 @@ PITCH_WEIGHT = 1.0
 FEEDBACK_HORIZON = 0.5
 FEEDBACK_CHUNK = 0.1
 FEEDBACK_UNTIL = 0.8
-#: The joints whose flexion set points the feedback offsets (both sides; ``"spine"`` the
-#: spine's one) and its candidate steps of those offsets, rad: each round tries the current
-#: offsets and each one moved by ± its step.
-FEEDBACK_JOINTS = ("ankle", "knee", "hip", "spine")
-FEEDBACK_STEPS = (0.1, 0.15, 0.15, 0.15)
+#: The joints whose flexion set points the feedback offsets (both sides; ``"spine"`` would
+#: be the spine's one) and its candidate steps of those offsets, rad: each round tries the
+#: current offsets and each one moved by ± its step. The ankles, knees and hips are the
+#: body's balance strategies; the spine's offsets (± 0.15 rad, two more candidates a round)
+#: were tried too, and leaving them out changed little but the time. On the benchmark's 200
+#: 2D targets: 99.5 % balanced (99 % with the spine), crouches tried once, twice, three
+#: times or more 77.5 / 16 / 6.5 % (78.5 / 15 / 6.5 %), planning time median 0.91 s and
+#: p95 2.8 s (1.05 and 3.5 s). On the 200 3D targets: 97.5 % balanced (98 %), crouches
+#: 68 / 20.5 / 11.5 % (70 / 17.5 / 12.5 %), median 1.9 s and p95 6.8 s (2.3-2.5 and
+#: 8-9.5 s, at other hours).
+FEEDBACK_JOINTS = ("ankle", "knee", "hip")
+FEEDBACK_STEPS = (0.1, 0.15, 0.15)
 #: Time over which a round's new offsets blend in, s.
 FEEDBACK_BLEND = 0.03
 #: What a round minimises at its horizon: minus the capture point's margin inside the feet
@@ -345,8 +352,8 @@ class EngineLanding:
     feedback_rounds : int
         Rounds of the landing's feedback (:func:`_landing_feedback`).
     offsets : ndarray, shape (len(FEEDBACK_JOINTS),)
-        The set-point offsets of the :data:`FEEDBACK_JOINTS` (ankles, knees, hips, spine)
-        the feedback ended with, rad.
+        The set-point offsets of the :data:`FEEDBACK_JOINTS` (ankles, knees, hips) the
+        feedback ended with, rad.
     step : float
         Hip flexion of the recovery step the landing took (rad; 0: none, negative: back),
         see :func:`_step_offsets`.
@@ -1046,7 +1053,7 @@ def _landing_outcome(runner, model, run):
 def _landing_feedback(runner, model, state_td, k_td, times, ref):
     """Stage 5's feedback: from the touchdown state, every :data:`FEEDBACK_CHUNK` s until
     :data:`FEEDBACK_UNTIL`, a batch of the landing's reference with set-point offsets of the
-    ankles, knees, hips and spine (the current ones and each moved by ± its
+    :data:`FEEDBACK_JOINTS` (the current ones and each moved by ± its
     :data:`FEEDBACK_STEPS`) is simulated :data:`FEEDBACK_HORIZON` ahead from the state the
     kept candidates reached; the best by :data:`FEEDBACK_SPEED_WEIGHT` and
     :data:`FEEDBACK_PITCH_WEIGHT` over the capture point's margin (no fall first) keeps its
@@ -1055,8 +1062,9 @@ def _landing_feedback(runner, model, state_td, k_td, times, ref):
     stops early when the current offsets' candidate ends its horizon standing still
     (:data:`FEEDBACK_STILL_MARGIN`, :data:`FEEDBACK_STILL_SPEED`). That candidate is run
     first, alone, and after the first round it is the kept candidate's run of the round
-    before, run on past that round's horizon: one batch of eight a round, not nine (on 40 2D
-    and 40 3D benchmark targets every jump landed as before, with 5 % fewer engine steps).
+    before, run on past that round's horizon: one batch of the moved candidates a round, two
+    per joint (on 40 2D and 40 3D benchmark targets every jump landed as it did when that
+    candidate was run again in each round's batch, with 5 % fewer engine steps).
 
     Returns (controls (n - k_td, nu) from touchdown to the end, rounds, offsets
     (len(FEEDBACK_JOINTS),))."""

@@ -424,7 +424,7 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # That choice is made once, at touchdown, and a body that lands a few centimetres off keeps
 # rolling. So the landing then runs with feedback through the engine's own prediction (a
 # receding horizon): every 0.1 s for 0.8 s it simulates, from where the body is, the chosen
-# crouch with the set points of the ankles, knees, hips and spine as they are and each moved a
+# crouch with the set points of the ankles, knees and hips as they are and each moved a
 # little either way, 0.5 s ahead. It keeps the candidate whose capture point
 # $\xi = x + v\sqrt{h/g}$ ends deepest inside the feet, with the CoM still and the trunk
 # upright and no fall on the way, for the next 0.1 s (`jump.landed.feedback_rounds`,
@@ -444,7 +444,7 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # %%
 rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | "
         "duration | step (stance share) | feedback rounds | offsets at the end (ankle, knee, "
-        "hip, spine) | at the end | CoM beyond the feet | Newton-Euler |",
+        "hip) | at the end | CoM beyond the feet | Newton-Euler |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 whole = {x: jl.check_physics(jumps[x].motion, mu=DEFAULT_FRICTION) for x in targets}
 for x in targets:

@@ -335,10 +335,10 @@ def test_takeoff_runs_that_stop_early_and_run_on_find_the_whole_runs_takeoffs(ri
             np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
 
 
-def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
-    # the shots stop after the push and go on in the air a chunk at a time until they come
-    # down: in flight nothing is carried across a stop, so the touchdown state is the whole
-    # run's, bit for bit (two leans: shots of one lean would share their windup's run)
+def _two_shots(rig, second_lean):
+    """What two whole-flight shots from a 0.15 m crouch need: (model, runner, crouch, step
+    times, commands (2, 4), touchdown pose, rest state, target); the second's lean added
+    ``second_lean``."""
     from jumplab.controller import engine_aim as ea
     from jumplab.controller import engine_thrust as et
     from jumplab.controller.model import rig_model
@@ -346,11 +346,18 @@ def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
     model = rig_model(rig)
     runner = et.engine_runner(rig, 9.81, 60.0)
     crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
-    times = np.arange(2200) * runner.dt
-    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.15, 3.0, 0.2, ea.ALPHA]])
-    air = et.flight_pose(rig)
-    s0 = runner.initial_state(rig.rest_pose())
-    tgt = np.array([0.6, 0.0])
+    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [second_lean, 3.0, 0.2, ea.ALPHA]])
+    return (model, runner, crouch, np.arange(2200) * runner.dt, u, et.flight_pose(rig),
+            runner.initial_state(rig.rest_pose()), np.array([0.6, 0.0]))
+
+
+def test_a_whole_flight_run_in_chunks_is_the_whole_run(rig, monkeypatch):
+    # the shots stop after the push and go on in the air a chunk at a time until they come
+    # down: in flight nothing is carried across a stop, so the touchdown state is the whole
+    # run's, bit for bit (two leans: shots of one lean would share their windup's run)
+    from jumplab.controller import engine_aim as ea
+
+    model, runner, crouch, times, u, air, s0, tgt = _two_shots(rig, 0.15)
     monkeypatch.setattr(ep, "SHOT_CHUNK", 0.05)
     shots = ep._shots(runner, model, s0, times, crouch, 0.4, u, tgt, air)
     t_sw = ep._swing_times(model, crouch, 0.4, u)
@@ -370,17 +377,8 @@ def test_a_shot_goes_on_from_its_takeoff_run_where_the_legs_come_forward(rig):
     # run's state at the swing's start (the runs are the same up to there): the same
     # takeoff, the same touchdown step and state as the shot from rest, to round-off
     from jumplab.controller import engine_aim as ea
-    from jumplab.controller import engine_thrust as et
-    from jumplab.controller.model import rig_model
 
-    model = rig_model(rig)
-    runner = et.engine_runner(rig, 9.81, 60.0)
-    crouch = ea.Crouch(model.standing_pelvis - [0.0, 0.15], 0.3, float(ea.ALPHA))
-    times = np.arange(2200) * runner.dt
-    u = np.array([[0.1, 3.6, 0.3, ea.ALPHA], [0.1, 3.0, 0.2, ea.ALPHA]])
-    air = et.flight_pose(rig)
-    s0 = runner.initial_state(rig.rest_pose())
-    tgt = np.array([0.6, 0.0])
+    model, runner, crouch, times, u, air, s0, tgt = _two_shots(rig, 0.1)
     t_sw = ep._swing_times(model, crouch, 0.4, u)
     out = ea.takeoffs(runner, model, s0, times, crouch, 0.4, u, swing=t_sw)
     assert len(out) == 5 and all(st is not None for st in out[4])
@@ -401,18 +399,25 @@ def test_a_shot_goes_on_from_its_takeoff_run_where_the_legs_come_forward(rig):
                                    rtol=0, atol=1e-7)
 
 
+def _schedule_case(dim):
+    """A rig of ``dim``, its model, a 0.15 m crouch and 1.5 s of 1 ms steps."""
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller.model import rig_model
+
+    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
+    model = rig_model(rig)
+    crouch = ea.Crouch(model.standing_pelvis - 0.15 * np.eye(dim)[1], 0.3, float(ea.ALPHA))
+    return rig, model, crouch, np.arange(1500) * 1e-3
+
+
 @pytest.mark.parametrize("dim", [2, 3])
 def test_rows_of_a_schedule_are_those_of_the_whole_schedule(dim):
     # the landing choice computes its candidates' set points for the steps it simulates
     # alone: they must be the whole schedule's rows, bit for bit
     from jumplab.controller import engine_aim as ea
     from jumplab.controller import engine_thrust as et
-    from jumplab.controller.model import rig_model
 
-    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
-    model = rig_model(rig)
-    crouch = ea.Crouch(model.standing_pelvis - 0.15 * np.eye(dim)[1], 0.3, float(ea.ALPHA))
-    times = np.arange(1500) * 1e-3
+    _, model, crouch, times = _schedule_case(dim)
     u = np.array([[0.1, 3.0, 0.3, 1.2], [0.2, 2.2, 0.0, 1.3]])
     absorb = et.absorb_pose(model, [0.12, 0.25], [0.0, -0.3])
     kw = dict(t_takeoff=np.array([0.7, 0.75]), t_touchdown=1.1, absorb=absorb,
@@ -432,12 +437,8 @@ def test_a_batch_of_schedules_gives_each_candidate_its_own_set_points(dim):
     # the 3D IK's batched products round differently (about 1e-16 rad)
     from jumplab.controller import engine_aim as ea
     from jumplab.controller import engine_thrust as et
-    from jumplab.controller.model import rig_model
 
-    rig = jl.humanoid_2d() if dim == 2 else jl.humanoid_3d()
-    model = rig_model(rig)
-    crouch = ea.Crouch(model.standing_pelvis - 0.15 * np.eye(dim)[1], 0.3, float(ea.ALPHA))
-    times = np.arange(1500) * 1e-3
+    rig, model, crouch, times = _schedule_case(dim)
     u = np.array([[0.1, 3.0, 0.3, 1.2], [0.1, 3.0, 0.3, 1.2], [0.2, 2.2, 0.0, 1.3]])
     t_off = np.array([0.7, 0.75, 0.8])
     airs = np.array([et.flight_pose(rig, hip=h, knee=0.3 + 0.5 * h) for h in (0.5, 0.7, 0.9)])

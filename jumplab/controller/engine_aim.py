@@ -207,8 +207,8 @@ def swing_start(times, t_swing) -> int:
     push's after ``t_swing``, and a step's control reads the next step's set point (its
     rate), so the controls before this step are the push's alone.
 
-    >>> swing_start(np.arange(10) * 0.1, 0.45)
-    3
+    >>> swing_start(np.arange(10) * 0.1, 0.45)      # set points differ from step 5 (0.5 s)
+    4
     """
     return int(np.searchsorted(times, t_swing, side="right")) - 1
 

@@ -730,7 +730,7 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
         cmds[:, a] = np.array(batch)
         cmds = np.clip(cmds, ea.LOWER, ea.UPPER)
         # the engine is deterministic: a command it has already run is looked up, not rerun
-        keys = [tuple(float(x) for x in c) for c in cmds]
+        keys = [_memo_key(c) for c in cmds]
         todo = [i for i, k in enumerate(keys) if k not in memo]
         if todo:
             out = ea.takeoffs(runner, model, state0, times, crouch, tw, cmds[todo],
@@ -757,6 +757,12 @@ def _aim_takeoff(runner, model, state0, times, crouch, tw, u0, path_v, spin, see
     if best is None:
         return None, None, None, runs, rnd, seen
     return best[0], best[1], best[2], runs, rnd, seen
+
+
+def _memo_key(commands) -> tuple:
+    """The takeoff aim's memo key of commands (4,): their floats (the engine is
+    deterministic, so a command run once is looked up, not run again)."""
+    return tuple(float(x) for x in commands)
 
 
 def _takeoff_start(runner, takeoff):
@@ -803,7 +809,7 @@ def _aim_landing(runner, model, state0, times, crouch, tw, u0, tgt, path, g, air
         if u_new is not None:
             u = u_new
             shot = _shots(runner, model, state0, times, crouch, tw, u[None], tgt, air,
-                          _takeoff_start(runner, memo.get(tuple(float(x) for x in u))),
+                          _takeoff_start(runner, memo.get(_memo_key(u))),
                           trace=trace, phase="takeoff aim")[0]
             runs += 1
         if shot is None and best is None:

@@ -230,6 +230,54 @@ def test_a_given_up_crouch_is_run_when_no_later_one_comes_down(rig, monkeypatch)
     assert np.isfinite(jump.landing_error)
 
 
+def _far_first_aim(monkeypatch, calls, later_come_down=True):
+    """The first crouch's aim reports its touchdown 5 cm off the target (beyond
+    ``TRY_ERROR``); ``calls`` records the order of the aims and the landing choices."""
+    import dataclasses
+
+    aim, choice = ep._aim_landing, ep._landing_choice
+
+    def far_first(*args, **kwargs):
+        calls.append("aim")
+        if calls.count("aim") > 1 and not later_come_down:
+            return None, 0, 0, args[10]
+        best, *rest = aim(*args, **kwargs)
+        if calls.count("aim") == 1:
+            best = dataclasses.replace(best, error=ep.TRY_ERROR + 0.02)
+        return (best, *rest)
+
+    def counted(*args, **kwargs):
+        calls.append("choice")
+        return choice(*args, **kwargs)
+
+    monkeypatch.setattr(ep, "_aim_landing", far_first)
+    monkeypatch.setattr(ep, "_landing_choice", counted)
+
+
+def test_a_crouch_that_comes_down_too_far_gives_way_before_its_landing(rig, monkeypatch):
+    # its landings cannot move where the feet came down, so they cannot end the tries: the
+    # next crouch is aimed before any landing of the first is simulated, and it is the jump
+    calls: list = []
+    _far_first_aim(monkeypatch, calls)
+    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
+    assert calls[:3] == ["aim", "aim", "choice"], calls
+    assert jump.options["windup_tries"] >= 2 and jump.windup.chosen != first
+    assert jump.balanced and jump.landing_error <= ep.TRY_ERROR
+
+
+def test_a_crouch_that_came_down_too_far_is_run_when_it_could_be_the_best(rig, monkeypatch):
+    # no later crouch comes down: the deferred one is the only try, so its landing is run
+    # after all the aims, and it is the jump
+    calls: list = []
+    _far_first_aim(monkeypatch, calls, later_come_down=False)
+    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
+    assert calls == ["aim"] * ep.WINDUP_TRIES + ["choice"], calls
+    assert jump.windup.chosen == first and jump.options["windup_tries"] == 1
+    assert np.isfinite(jump.landing_error)
+
+
 def test_balance_is_reported(jump):
     sim = jump.options["simulation"]
     assert isinstance(jump.balanced, bool) and isinstance(sim.fell, bool)

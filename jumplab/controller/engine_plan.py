@@ -59,7 +59,10 @@ stages stay visible as the :class:`~jumplab.stages.Stage` state machine:
    replayed in the official run. When that run does not end standing balanced, the next
    landing of the choice's ranking is run the same way, up to :data:`LANDING_TRIES`. When
    every candidate of the choice falls, the crouch gives way to the next at once
-   (:data:`HOPELESS`).
+   (:data:`HOPELESS`). A crouch whose touchdown is already farther than :data:`TRY_ERROR`
+   from the target gives way before its landing choice (no landing moves where the feet
+   came down), and is run only while it could still cost less than the best try
+   (:class:`_Deferred`): the jump is the one every crouch's landings would give.
 
 Then the whole jump is simulated once more from rest (the official run of
 :mod:`jumplab.physics.simulation`, with its ground forces, energy ledger and fall test), and
@@ -1183,13 +1186,18 @@ class _Aimed:
 
 
 @dataclass(frozen=True)
-class _Hopeless:
-    """A crouch whose every open-loop landing fell in the choice, its landings not yet run:
-    ``finish()`` runs them (:func:`_finish_try`) and returns the :class:`_Try`; ``runs`` are
-    the aim's engine runs it has already cost."""
+class _Deferred:
+    """A crouch whose landings are not yet run, because the engine has already told that it
+    does not end the tries: its touchdown lies farther than :data:`TRY_ERROR` from the
+    target (``hopeless`` False: no landing can move where the feet came down), or its
+    landing choice saw every open-loop landing fall (``hopeless`` True, :data:`HOPELESS`).
+    ``finish()`` runs the rest and returns the :class:`_Try`; ``runs`` are the aim's engine
+    runs it has already cost, ``error`` its touchdown's landing error (m)."""
 
     finish: Callable[[], _Try]
     runs: int
+    error: float
+    hopeless: bool
 
 
 def _try_cost(tr: _Try) -> float:
@@ -1201,13 +1209,13 @@ def _try_cost(tr: _Try) -> float:
 
 
 def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, offset, tw, g,
-                fps, yaw, *, defer_hopeless: bool = False):
+                fps, yaw, *, defer: bool = False):
     """Stages 3-5 from the crouch of ``win`` and the jump's official run (module docstring).
     Returns a :class:`_Try`, or None when no push from this crouch takes off and comes down.
 
-    With ``defer_hopeless``, a crouch whose landing choice sees every candidate fall is not
-    run further: the result is a :class:`_Hopeless` whose ``finish()`` runs the rest (the landings'
-    feedback and the official run; :data:`HOPELESS`)."""
+    With ``defer``, a crouch that cannot end the tries is not run further: the result is a
+    :class:`_Deferred` whose ``finish()`` runs the rest (the landing choice when the
+    touchdown is too far, the landings' feedback and the official run)."""
     dt = runner.dt
     crouch = ea.Crouch(win.pelvis.copy(), float(win.lean), float(ea.ALPHA))
     times = np.arange(int(round((tw + 2.0) / dt)) + 1) * dt
@@ -1231,13 +1239,21 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     n_frames = int(np.floor(t_end * fps + 1e-9)) + 1
     n_steps = (n_frames - 1) * runner.per_frame + 1
     times = np.arange(n_steps) * dt
-    choice = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air)
-    aimed = _Aimed(aim_r, rounds, runs, tuple(trace), predicted, times, n_frames)
-    finish = functools.partial(_finish_try, runner, model, win, aimed, choice, tw, tgt,
-                               tgt_world, g, fps, yaw)
-    if defer_hopeless and choice[0][1].fell:      # the ranking puts the fallen ones last
-        return _Hopeless(finish, runs)
-    return finish()
+
+    def land(defer_hopeless: bool):
+        choice = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air)
+        aimed = _Aimed(aim_r, rounds, runs, tuple(trace), predicted, times, n_frames)
+        finish = functools.partial(_finish_try, runner, model, win, aimed, choice, tw, tgt,
+                                   tgt_world, g, fps, yaw)
+        if defer_hopeless and choice[0][1].fell:     # the ranking puts the fallen ones last
+            return _Deferred(finish, runs, float(best.error), hopeless=True)
+        return finish()
+
+    # the official run comes down where the aim's run did (the same controls to touchdown)
+    if defer and best.error > TRY_ERROR:
+        return _Deferred(functools.partial(land, False), runs, float(best.error),
+                         hopeless=False)
+    return land(defer and HOPELESS)
 
 
 def _finish_try(runner, model, win, aimed, choice, tw, tgt, tgt_world, g, fps, yaw) -> _Try:
@@ -1416,26 +1432,35 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         stage = advance(stage, nxt)
         visited.append(stage)
     table = ea.command_table(rig, g=g, fps=fps, t_windup=tw)
-    tries, runs, hopeless = [], 0, []
+    tries, runs, deferred = [], 0, []
     crouches = _windup_tries(model, win)
+    done, tried = False, 0
     for i, w in enumerate(crouches):
         tr = _try_crouch(runner, model, w, table, state0, path, tgt, tgt_world, air, offset,
-                         tw, g, fps, yaw, defer_hopeless=HOPELESS and i + 1 < len(crouches))
+                         tw, g, fps, yaw, defer=i + 1 < len(crouches))
         if tr is None:
             continue
-        if isinstance(tr, _Hopeless):
+        tried += 1
+        if isinstance(tr, _Deferred):
             runs += tr.runs
-            hopeless.append(tr)
+            deferred.append(tr)
             continue
         runs += tr.thrust.runs
         tries.append(tr)
         if tr.sim.balanced and not tr.sim.fell and tr.error <= TRY_ERROR:
+            done = True
             break
+    if not done:
+        # the crouches deferred for a far touchdown, nearest first, while one could still
+        # cost less than the best try (a try costs at least its landing error): the choice
+        # among the tries is the one every crouch's landings would have given
+        for d in sorted((d for d in deferred if not d.hopeless), key=lambda d: d.error):
+            if tries and d.error >= min(map(_try_cost, tries)):
+                break
+            tries.append(d.finish())
+    hopeless = [d for d in deferred if d.hopeless]
     if not tries and hopeless:           # no later crouch came down: the first one is run
-        tries.append(hopeless.pop(0).finish())
-    if not tries:
-        raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
-                           f"{tgt.tolist()} (it did not take off and come down)")
+        tries.append(hopeless[0].finish())
     tr = min(tries, key=_try_cost)
     win, motion, sim, thrust = tr.win, tr.sim.motion, tr.sim, tr.thrust
     c_off, v_off, landing, error = thrust.takeoff_com, thrust.takeoff_velocity, tr.landing, \
@@ -1459,5 +1484,5 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         stages=tuple(visited), yaw=float(yaw),
         options={"seed": int(seed), "n_samples": n, "fps": fps, "simulation": sim,
                  "engine_runs": runs,
-                 "windup_tries": len(tries) + len(hopeless)},
+                 "windup_tries": tried},
     )

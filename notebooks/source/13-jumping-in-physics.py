@@ -439,7 +439,9 @@ assert np.ptp(L_air) < 0.05 * max(abs(L_air.mean()), 1.0), (
 # touchdown is the same: only the landing differs), up to `ep.LANDING_TRIES`, before it
 # tries another crouch (`jump.landed.tries`). When every candidate of the choice falls, the
 # crouch gives way to the next one at once (`ep.HOPELESS`), without running the feedback on
-# any of them.
+# any of them. A crouch whose touchdown is already farther than `ep.TRY_ERROR` from the
+# target gives way before its landing choice: no landing moves where the feet came down. It
+# is run later only if it could still be the best try.
 
 # %%
 rows = ["| target | crouches tried | landings tried | crouch depth (set point) | lean | "
@@ -1100,7 +1102,8 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   stand up in a stride (section 2). In 3D a body on one leg must also balance sideways,
 #   which the step does not plan, so the 3D landing does not step.
 # - A landing that does not stand with its feedback gives way to the next of the choice's
-#   ranking, up to three, and a crouch whose every candidate landing falls gives way at once.
+#   ranking, up to three, and a crouch whose every candidate landing falls, or whose feet
+#   came down too far from the target, gives way at once.
 #   Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
 #   crouch's: a jump that still does not stand is planned again from the next crouch, up to
 #   `ep.WINDUP_TRIES`, and the try that lands best is kept.

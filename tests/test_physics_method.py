@@ -278,6 +278,14 @@ def test_a_crouch_that_came_down_too_far_is_run_when_it_could_be_the_best(rig, m
     assert np.isfinite(jump.landing_error)
 
 
+def test_a_jump_no_crouch_brings_down_is_refused_by_name(rig, monkeypatch):
+    # no crouch's push takes off and comes down: a JumpLabError that says so, not an empty
+    # choice among the tries
+    monkeypatch.setattr(ep, "_aim_landing", lambda *args, **kwargs: (None, 0, 0, args[10]))
+    with pytest.raises(jl.JumpLabError, match="did not take off and come down"):
+        jl.plan_jump(rig, (0.3, 0.0), method="physics")
+
+
 def test_balance_is_reported(jump):
     sim = jump.options["simulation"]
     assert isinstance(jump.balanced, bool) and isinstance(sim.fell, bool)

@@ -1461,6 +1461,9 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     hopeless = [d for d in deferred if d.hopeless]
     if not tries and hopeless:           # no later crouch came down: the first one is run
         tries.append(hopeless[0].finish())
+    if not tries:
+        raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
+                           f"{tgt.tolist()} (it did not take off and come down)")
     tr = min(tries, key=_try_cost)
     win, motion, sim, thrust = tr.win, tr.sim.motion, tr.sim, tr.thrust
     c_off, v_off, landing, error = thrust.takeoff_com, thrust.takeoff_velocity, tr.landing, \

@@ -1434,7 +1434,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     table = ea.command_table(rig, g=g, fps=fps, t_windup=tw)
     tries, runs, deferred = [], 0, []
     crouches = _windup_tries(model, win)
-    done, tried = False, 0
+    tried = 0
     for i, w in enumerate(crouches):
         tr = _try_crouch(runner, model, w, table, state0, path, tgt, tgt_world, air, offset,
                          tw, g, fps, yaw, defer=i + 1 < len(crouches))
@@ -1448,12 +1448,12 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         runs += tr.thrust.runs
         tries.append(tr)
         if tr.sim.balanced and not tr.sim.fell and tr.error <= TRY_ERROR:
-            done = True
             break
-    if not done:
-        # the crouches deferred for a far touchdown, nearest first, while one could still
-        # cost less than the best try (a try costs at least its landing error): the choice
-        # among the tries is the one every crouch's landings would have given
+    else:
+        # no try ended them: the crouches deferred for a far touchdown, nearest first,
+        # while one could still cost less than the best try (a try costs at least its
+        # landing error): the choice among the tries is the one every crouch's landings
+        # would have given
         for d in sorted((d for d in deferred if not d.hopeless), key=lambda d: d.error):
             if tries and d.error >= min(map(_try_cost, tries)):
                 break

@@ -252,6 +252,12 @@ LANDING_TRIES = 3
 #: A fourth crouch, once :data:`HOPELESS` and the shorter landing made the tries cheaper: on
 #: the 200 3D targets 94.5 -> 98 % balanced (fallen 2.5 -> 1 %), planning time p95 8.5 ->
 #: 10.7 s; on the 200 2D targets 98.5 -> 99.5 % (p95 4.3 -> 5.1 s), the medians the same.
+#: Two crouches at most, with the controller as it is now: on the 200 2D targets 95 %
+#: balanced (99.5 % with four; landing error max 10.1 cm against 3.0 cm), planning time
+#: median 0.90 s and p95 2.41 s, 2.7 times the median; on the 200 3D targets 92 % (97.5 %;
+#: fallen 4 % against 1 %), median 1.92 s and p95 4.72 s, 2.5 times. A second crouch costs
+#: about as much as the median jump, and a first crouch that failed after its landings cost
+#: more, so fewer crouches do not bring the p95 within twice the median; they cost balance.
 WINDUP_TRIES = 4
 #: Whether a crouch whose landing choice sees every candidate fall (open loop, from the
 #: simulated touchdown) gives way to the next crouch at once, without the landings' feedback

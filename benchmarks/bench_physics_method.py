@@ -21,6 +21,10 @@ The end of the run (``SETTLE_TIME`` after the touchdown) is judged three ways: b
 the CoM over the feet touching), fallen (a body part down at any frame) or neither (up, the
 CoM outside the feet: still moving, a fall or a recovery the run does not see), and balanced
 with the CoM slower than :data:`AT_REST`.
+How far below the floor the character's lowest joint or limb tip goes
+(``Simulation.floor_depth``) is given over the run and at its end: the feet meet the floor
+through their heel and toe-tip spheres alone, so a foot that folds at the ball puts the
+ball's joint below the floor (a contact sphere sinks only millimetres into the soft contact).
 Human reference for the peak ground force: about 2-3 body weights in a standing jump's push
 (Linthorne 2001, Am. J. Phys. 69, 1198), and several body weights more in a stiff landing.
 """
@@ -81,7 +85,7 @@ def measure(rig, quick: bool = False) -> str:
     ep.plan_physics(rig, warm)                          # warm: model, reach, command table
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
-    push_f, land_f, still, stepped, tries = [], [], [], [], []
+    push_f, land_f, still, stepped, tries, sink, sink_end = [], [], [], [], [], [], []
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -101,6 +105,8 @@ def measure(rig, quick: bool = False) -> str:
         tries.append(int(jump.options["windup_tries"]))
         still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
+        sink.append(float(sim.floor_depth.max()))
+        sink_end.append(float(sim.floor_depth[-1]))
         resid.append(sim.energy.relative_residual)
         peak.append(sim.peak_grf_bw)
         k0 = int(round(SETTLE / sim.timestep))
@@ -146,6 +152,11 @@ def measure(rig, quick: bool = False) -> str:
         ["check_physics ok (%)", 100.0 * float(np.mean(ok)) if ok else float("nan"), "100"],
         ["energy residual max (of the largest term or peak kinetic energy)",
          float(np.max(resid)) if resid else float("nan"), "small"],
+        ["lowest point below the floor over the run, median / max (cm)",
+         f"{100 * _pct(sink, 50):.2f} / {100 * max(sink, default=np.nan):.2f}",
+         "spheres: millimetres"],
+        ["the same at the end of the run, median / max (cm)",
+         f"{100 * _pct(sink_end, 50):.2f} / {100 * max(sink_end, default=np.nan):.2f}", ""],
         ["peak ground force in the push, median (body weights)", _pct(push, 50),
          "people about 2-3"],
         ["peak ground force of the landing, median (body weights)", _pct(land, 50), ""],

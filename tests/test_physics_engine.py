@@ -310,6 +310,20 @@ def test_a_dropped_rig_settles_on_its_feet(rig):
     assert jl.check_physics(m).ok
 
 
+@RIGS
+def test_floor_depth_is_how_far_the_lowest_point_lies_below_the_floor(rig):
+    sim = drop(rig, height=0.0, duration=0.5)
+    depth = sim.floor_depth
+    assert depth.shape == (sim.motion.n_frames,) and depth.min() >= 0.0
+    assert depth.max() < 0.005             # standing: the contact spheres' soft contact alone
+    m = sim.motion
+    down = np.array(m.positions, float)
+    down[-1, :, 1] -= 0.03 + down[-1, :, 1].min()        # the last frame's lowest joint 3 cm down
+    sunk = dataclasses.replace(sim, motion=m.replace(positions=down)).floor_depth
+    assert sunk[-1] == pytest.approx(0.03, abs=1e-12)
+    np.testing.assert_array_equal(sunk[:-1], depth[:-1])
+
+
 def test_energy_ledger_closes_to_integration_error():
     sim = drop(RIG2, height=0.05, duration=0.8)
     e = sim.energy

@@ -260,6 +260,28 @@ class Simulation:
         weight = self.motion.rig.mass * self.engine.options.g
         return float(np.max(self.grf[:, 1]) / weight) if self.grf.size else 0.0
 
+    @property
+    def floor_depth(self) -> np.ndarray:
+        """How far the character's lowest joint or limb tip lies below the floor (y = 0) on
+        each frame, m (0 where every one is above it), shape (n_frames,).
+
+        The feet meet the floor through their contact spheres alone, at the heel and the toe
+        tip (:mod:`jumplab.physics.mjcf`). The ball of the foot is the toe hinge's joint, and
+        nothing holds it up but the hinge: when the load on the toe tip bends the hinge, the
+        foot folds at the ball and the ball's joint goes below the floor. A contact sphere
+        itself sinks only as far as the soft contact lets it (millimetres).
+
+        >>> import numpy as np, jumplab as jl
+        >>> sim = drop(jl.humanoid_2d(), height=0.0, duration=0.5)
+        >>> depth = sim.floor_depth
+        >>> depth.shape == (sim.motion.n_frames,), bool(depth.max() < 0.01)
+        (True, True)
+        """
+        m = self.motion
+        low = np.minimum(np.asarray(m.positions)[..., 1].min(-1),
+                         np.asarray(m.tips)[..., 1].min(-1))
+        return np.maximum(-low, 0.0)
+
     def summary(self) -> str:
         """Plan against simulation, as text."""
         def f(v):

@@ -827,6 +827,57 @@ assert result.correct, result
 result
 
 # %% [markdown]
+# ### The feet and the floor
+#
+# Each of the engine's feet meets the floor through two spheres, one at the heel and one at
+# the toe tip (`jumplab.physics.mjcf`). The ball of the foot, which bears a person's forefoot,
+# is the toe hinge's joint here, and nothing holds it up but the hinge's PD actuator. That
+# actuator is weak: its stiffness is capped so that the explicitly integrated spring stays
+# stable on the light toe, and its torque is limited to a person's toe strength. When the
+# landing loads the toe tip, the load bends the hinge, the foot folds at the ball, and the
+# ball's joint goes below the floor. `sim.floor_depth` measures how far the lowest joint or
+# limb tip lies below the floor on each frame:
+
+# %%
+toe = [rig.dof_names.index(n) for n in rig.dof_names if n.startswith("toe")]
+ankle = rig.dof_names.index("ankle_l.flex")
+em = sim.engine
+print(f"toe hinge PD: stiffness {em.kp[toe[0]]:.0f} N m/rad, torque limit "
+      f"{em.torque_limit[toe[0]]:.0f} N m (ankle: {em.kp[ankle]:.0f} N m/rad, "
+      f"{em.torque_limit[ankle]:.0f} N m)")
+rows = ["| target | deepest before the takeoff | deepest in the landing | at the end | "
+        "toe hinges at the end |", "|---|---|---|---|---|"]
+sink = {}
+for x in targets:
+    j = jumps[x]
+    mo = j.motion
+    depth_x = j.options["simulation"].floor_depth
+    ground = mo.times < j.t_takeoff
+    landing = mo.times >= j.t_touchdown
+    sink[x] = (depth_x[ground].max(), depth_x[landing].max(), depth_x[-1])
+    bent = ", ".join(f"{a:.2f}" for a in mo.angles[-1, toe])
+    rows.append(f"| {x:.2f} m | {100 * sink[x][0]:.1f} cm | {100 * sink[x][1]:.1f} cm | "
+                f"{100 * sink[x][2]:.1f} cm | {bent} rad |")
+display(Markdown("\n".join(rows)))
+assert em.kp[toe[0]] < 0.2 * em.kp[ankle], (
+    "the text says the toe hinge is far weaker than the ankle")
+assert all(sink[x][1] > 0.01 for x in targets), (
+    "the text says the ball goes a centimetre or more below the floor in every landing")
+assert all(sink[x][2] > 0.005 for x in targets), (
+    "the text says the folded feet stay below the floor to the end of the run")
+
+# %% [markdown]
+# Every landing folds a foot at the ball, and the fold lasts to the end of the run: the
+# hinge's actuator is too weak to straighten a toe that carries weight. A push can fold the
+# feet too (the first column). In the frames the midfoot lies below the floor, which an
+# animator would see. The engine itself is
+# consistent: it applies the ground's forces at the two spheres only, and the Newton-Euler
+# check reads the same forces from the frames. The fix belongs in the model: a contact at the
+# ball of the foot, so that the forefoot bears the load and the toe hinge bends only the toe.
+# The controller's landings are tuned on the foot as it is, so such a contact must be
+# measured with them.
+
+# %% [markdown]
 # ## 6. Three methods side by side
 #
 # The seed's torque and energy methods plan kinematically; `jl.simulate` runs their plans in
@@ -1107,6 +1158,10 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
 #   crouch's: a jump that still does not stand is planned again from the next crouch, up to
 #   `ep.WINDUP_TRIES`, and the try that lands best is kept.
+# - The engine's feet touch the floor at the heel and the toe tip only. Under a landing's load
+#   the weak toe hinge bends, the foot folds at the ball, and the ball's joint stays a
+#   centimetre or more below the floor to the end (section 5): the model needs a contact at
+#   the ball of the foot.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

@@ -271,7 +271,7 @@ class Simulation:
         foot folds at the ball and the ball's joint goes below the floor. A contact sphere
         itself sinks only as far as the soft contact lets it (millimetres).
 
-        >>> import numpy as np, jumplab as jl
+        >>> import jumplab as jl
         >>> sim = drop(jl.humanoid_2d(), height=0.0, duration=0.5)
         >>> depth = sim.floor_depth
         >>> depth.shape == (sim.motion.n_frames,), bool(depth.max() < 0.01)

@@ -385,9 +385,10 @@ def test_takeoff_runs_that_stop_early_and_run_on_find_the_whole_runs_takeoffs(ri
         monkeypatch.setattr(ea, "TAKEOFF_FIRST", first)
         out[first] = ea.takeoffs(runner, model, s0, times, crouch, 0.4, u)
     assert np.all(np.isfinite(out[1.5][0]))
+    assert out[1.5][4] == [None] * len(u)          # without swing times, no swing starts
     for first in (1.1, 0.2):
         np.testing.assert_array_equal(out[first][0], out[1.5][0])
-        for a, b in zip(out[first][1:], out[1.5][1:], strict=True):
+        for a, b in zip(out[first][1:4], out[1.5][1:4], strict=True):
             np.testing.assert_allclose(a, b, rtol=0, atol=1e-6)
 
 

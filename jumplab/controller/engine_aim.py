@@ -216,13 +216,14 @@ def swing_start(times, t_swing) -> int:
 def takeoffs(runner, model, state0, times, win, tw, u, *, swing=None):
     """Run candidates ``u`` (B, 3) from rest to shortly after their takeoff.
 
-    Returns (t_off (B,), c0 (B, dim), v0 (B, dim), L (B,)); NaN rows for a candidate that
-    did not take off. With ``swing`` (B,), the times (s) at which each candidate's legs
-    would come forward, also a list of B (step, state): the engine state from which a run of
-    the same push with that swing goes on (:func:`swing_start`; the run is the same up to
-    there), or None where the takeoff run does not tell it whole (no takeoff, or a flight
-    that began more than :data:`MIN_AIR` before the swing, whose contacts in between the
-    run alone records)."""
+    Returns (t_off (B,), c0 (B, dim), v0 (B, dim), L (B,), starts); NaN rows for a
+    candidate that did not take off. ``starts`` is a list of B (step, state) or None: with
+    ``swing`` (B,), the times (s) at which each candidate's legs would come forward, the
+    engine state from which a run of the same push with that swing goes on
+    (:func:`swing_start`; the run is the same up to there), or None where the takeoff run
+    does not tell it whole (no takeoff, or a flight that began more than :data:`MIN_AIR`
+    before the swing, whose contacts in between the run alone records); without ``swing``,
+    None for every candidate."""
     k_w = int(round(tw / runner.dt))
     t_push = float(commands_push_time(model, win, u).max())
     n_end = k_w + int(np.ceil((1.5 * t_push + MIN_AIR) / runner.dt))
@@ -258,9 +259,7 @@ def takeoffs(runner, model, state0, times, win, tw, u, *, swing=None):
                     starts[i] = (k_s, r.state[0, k_s - 1].copy())
     if flew:                                 # one batched momentum for every takeoff
         lz[flew] = angular_momentum(runner, np.array(states))
-    if swing is not None:
-        return t_off, c0, v0, lz, starts
-    return t_off, c0, v0, lz
+    return t_off, c0, v0, lz, starts
 
 
 @dataclass(frozen=True)
@@ -314,7 +313,7 @@ def _reach(rig, g: float, fps: float, t_windup: float) -> EngineReach:
     ends = np.array([0.0, 0.3])
     u = np.array([(e, 8.0, e + crouch.lean + d) for e in extra for d in ends])
     s0 = runner.initial_state(rig.rest_pose())
-    t_off, c0, v0, _ = takeoffs(runner, model, s0, times, crouch, t_windup, u)
+    t_off, c0, v0, _, _ = takeoffs(runner, model, s0, times, crouch, t_windup, u)
     ok = np.isfinite(t_off)
     if not ok.any():
         raise JumpLabError("the engine's character cannot leave the ground from its deepest "
@@ -389,7 +388,7 @@ def _table(rig, g: float, fps: float, t_windup: float) -> CommandTable:
     u = rows.copy()
     u[:, 2] = crouch.lean + rows[:, 0] + rows[:, 2]
     s0 = runner.initial_state(rig.rest_pose())
-    _, _, v0, lz = takeoffs(runner, model, s0, times, crouch, t_windup, u)
+    _, _, v0, lz, _ = takeoffs(runner, model, s0, times, crouch, t_windup, u)
     return CommandTable(rows, v0, lz)
 
 

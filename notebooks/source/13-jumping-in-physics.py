@@ -624,7 +624,7 @@ fine = th.commands[1] + np.linspace(-0.1, 0.1, 21)
 speeds = np.concatenate([coarse, fine])
 cmds = np.repeat(th.commands[None], speeds.size, axis=0)
 cmds[:, 1] = speeds
-_, c0, v0, _ = ea.takeoffs(runner, model, start, horizon, crouch, jump.t_windup, cmds)
+_, c0, v0, _, _ = ea.takeoffs(runner, model, start, horizon, crouch, jump.t_windup, cmds)
 lands = np.array([ea.touchdown_point(c, v, 0.0, est.com_offset, 9.81)[0][0]
                   if np.all(np.isfinite(v)) else np.nan for c, v in zip(c0, v0, strict=True)])
 own = coarse.size + 10                               # the jump's own commands

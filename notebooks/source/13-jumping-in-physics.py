@@ -866,6 +866,34 @@ assert all(sink[x][1] > 0.01 for x in targets), (
 assert all(sink[x][2] > 0.005 for x in targets), (
     "the text says the folded feet stay below the floor to the end of the run")
 
+# %%
+depth = sim.floor_depth
+k_deep = int(np.argmax(depth))
+joints = m.positions[k_deep]
+deep = joints[np.argmin(joints[:, 1])]                # the joint deepest below the floor
+fig, (ax_foot, ax_d) = plt.subplots(1, 2, figsize=(10, 3.4),
+                                    gridspec_kw={"width_ratios": (1, 1.6)})
+foot = make_scene(2, "mpl", ax=ax_foot)
+draw_ground(foot, world_box(m, np.reshape(jump.target, (1, -1))))
+draw_character(foot, m, k_deep)
+foot.points(m.contact_points[k_deep], colour="C3", size=30)
+foot.points(deep[None], colour="C0", size=40, marker="x")
+foot.fit(np.array([deep - (0.25, 0.1), deep + (0.25, 0.35)]), margin=0.0, only=True)
+ax_foot.set_title(f"the {x_show:.2f} m jump at t = {m.times[k_deep]:.2f} s, its deepest frame: "
+                  "contact spheres (red), the ball's joint (x)", fontsize=8)
+for x in targets:
+    j = jumps[x]
+    ax_d.plot(j.motion.times - j.t_touchdown, 100 * j.options["simulation"].floor_depth,
+              label=f"{x:.2f} m")
+ax_d.axvline(0.0, color="0.5", lw=0.8)
+ax_d.set_xlabel("time after touchdown (s)")
+ax_d.set_ylabel("lowest point below the floor (cm)")
+ax_d.legend(fontsize=8)
+plt.tight_layout()
+plt.show()
+assert deep[1] < -0.01 and np.isclose(-deep[1], depth.max()), (
+    "the drawn frame's deepest joint must be the floor depth's deepest point")
+
 # %% [markdown]
 # Every landing folds a foot at the ball, and the fold lasts to the end of the run: the
 # hinge's actuator is too weak to straighten a toe that carries weight. A push can fold the

@@ -898,12 +898,11 @@ assert deep[1] < -0.01 and np.isclose(-deep[1], depth.max()), (
 # Every landing folds a foot at the ball, and the fold lasts to the end of the run: the
 # hinge's actuator is too weak to straighten a toe that carries weight. A push can fold the
 # feet too (the first column). In the frames the midfoot lies below the floor, which an
-# animator would see. The engine itself is
-# consistent: it applies the ground's forces at the two spheres only, and the Newton-Euler
-# check reads the same forces from the frames. The fix belongs in the model: a contact at the
-# ball of the foot, so that the forefoot bears the load and the toe hinge bends only the toe.
-# The controller's landings are tuned on the foot as it is, so such a contact must be
-# measured with them.
+# animator would see. The engine itself is consistent: it applies the ground's forces at the
+# two spheres only, and the Newton-Euler check reads the same forces from the frames. The
+# fix belongs in the model: a contact at the ball of the foot, so that the forefoot bears the
+# load and the toe hinge bends only the toe. The controller's landings are tuned on the foot
+# as it is, so such a contact must be measured with them.
 
 # %% [markdown]
 # ## 6. Three methods side by side

@@ -105,8 +105,9 @@ def measure(rig, quick: bool = False) -> str:
         tries.append(int(jump.options["windup_tries"]))
         still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
-        sink.append(float(sim.floor_depth.max()))
-        sink_end.append(float(sim.floor_depth[-1]))
+        depth = sim.floor_depth
+        sink.append(float(depth.max()))
+        sink_end.append(float(depth[-1]))
         resid.append(sim.energy.relative_residual)
         peak.append(sim.peak_grf_bw)
         k0 = int(round(SETTLE / sim.timestep))

@@ -1186,9 +1186,9 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   crouch's: a jump that still does not stand is planned again from the next crouch, up to
 #   `ep.WINDUP_TRIES`, and the try that lands best is kept.
 # - The engine's feet touch the floor at the heel and the toe tip only. Under a landing's load
-#   the weak toe hinge bends, the foot folds at the ball, and the ball's joint stays a
-#   centimetre or more below the floor to the end (section 5): the model needs a contact at
-#   the ball of the foot.
+#   the weak toe hinge bends, the foot folds at the ball, and the ball's joint goes a
+#   centimetre or more below the floor and stays below it to the end (section 5): the model
+#   needs a contact at the ball of the foot.
 # - In 3D the same controller jumps in the plane the character faces; with `face_target`
 #   it starts facing the target (section 8).
 # - A landing's mean force over the crouch is $Mg + Mv^2/(2d)$. The engine stops the body

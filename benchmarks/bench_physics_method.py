@@ -86,6 +86,7 @@ def measure(rig, quick: bool = False) -> str:
     rows = []
     err, bal, ok, resid, peak, times, fell, push, land = [], [], [], [], [], [], [], [], []
     push_f, land_f, still, stepped, tries, sink, sink_end = [], [], [], [], [], [], []
+    steps = []                       # each plan's EngineSteps
     refused = 0
     for tgt in targets:
         t0 = time.perf_counter()
@@ -103,6 +104,7 @@ def measure(rig, quick: bool = False) -> str:
         fell.append(sim.fell)
         stepped.append(jump.landed.step != 0)
         tries.append(int(jump.options["windup_tries"]))
+        steps.append(jump.options["engine_steps"])
         still.append(float(np.linalg.norm(sim.motion.com_velocity[-1])) < AT_REST)
         ok.append(rep.ok)
         depth = sim.floor_depth
@@ -128,6 +130,10 @@ def measure(rig, quick: bool = False) -> str:
                          f"{push[-1]:.1f} / {land[-1]:.1f}", f"{times[-1]:.2f}"])
     err_cm = np.array(err) * 100
     med = float(np.median(times)) if times else float("nan")
+    total = np.array([s.total for s in steps], float) / 1e3
+    med_k = _pct(total, 50)
+    by_part = " / ".join(f"{_pct([getattr(s, f) / 1e3 for s in steps], 50):.0f}"
+                         for f in ("aim", "choice", "feedback", "official"))
     summary = [
         ["landing error p95 (cm)", _pct(err_cm, 95), "<= 3" if rig.dim == 2 else "<= 5"],
         ["landing error max (cm)", float(err_cm.max()) if err else float("nan"),
@@ -167,6 +173,13 @@ def measure(rig, quick: bool = False) -> str:
          "incl. the first contact"],
         ["planning time median (s)", med, "<= 1" if rig.dim == 2 else "<= 3"],
         ["planning time p95 (s)", _pct(times, 95), f"<= {2 * med:.2f} (2x median)"],
+        ["engine steps per plan, median / p95 (thousands; the machine's speed aside)",
+         f"{med_k:.0f} / {_pct(total, 95):.0f} ({_pct(total, 95) / med_k:.2f}x)",
+         "p95 <= 2x median"],
+        ["each part's median: aim / landing choice / feedback / official runs (thousands)",
+         by_part, ""],
+        ["plans above 2x the median's steps (%)",
+         100.0 * float(np.mean(total > 2 * med_k)) if steps else float("nan"), "<= 5"],
         ["targets planned / refused", f"{len(err)} / {refused}", f"{n} drawn"],
     ]
     out = (f"{rig.dim}D, {rig.name}, targets up to 95 % of the physics method's reach"

@@ -199,15 +199,31 @@ def _fallen_first_choice(monkeypatch, calls):
     monkeypatch.setattr(ep, "_landing_feedback", counted)
 
 
+def _planned_with_steps(rig, target):
+    """A physics jump and the engine steps its runner rolled out while planning it (warm:
+    the rig's reach and command table, cached calibrations, are made first)."""
+    from jumplab.controller import engine_aim as ea
+    from jumplab.controller import engine_thrust as et
+
+    runner = et.engine_runner(rig, 9.81, 60.0)
+    ea.engine_reach(rig, g=9.81, fps=60.0, t_windup=ep.DEFAULT_T_WINDUP)
+    ea.command_table(rig, g=9.81, fps=60.0, t_windup=ep.DEFAULT_T_WINDUP)
+    before = runner.steps_run
+    jump = jl.plan_jump(rig, target, method="physics")
+    return jump, runner.steps_run - before
+
+
 def test_a_crouch_whose_every_landing_falls_gives_way_at_once(rig, monkeypatch):
     # no feedback and no official run for the first crouch: the next one is aimed at once
     calls = {"choice": 0, "feedback_after": []}
     _fallen_first_choice(monkeypatch, calls)
-    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    jump, rolled = _planned_with_steps(rig, (0.3, 0.0))
     first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
     assert calls["choice"] >= 2 and calls["feedback_after"]
     assert min(calls["feedback_after"]) >= 2, calls
     assert jump.options["windup_tries"] >= 2 and jump.windup.chosen != first
+    steps = jump.options["engine_steps"]        # the given-up crouch's aim and choice too
+    assert steps.aim + steps.choice + steps.feedback == rolled
 
 
 def test_a_given_up_crouch_is_run_when_no_later_one_comes_down(rig, monkeypatch):
@@ -222,9 +238,11 @@ def test_a_given_up_crouch_is_run_when_no_later_one_comes_down(rig, monkeypatch)
         return aim(*args, **kwargs) if len(aims) == 1 else (None, 0, 0, args[10])
 
     monkeypatch.setattr(ep, "_aim_landing", first_only)
-    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    jump, rolled = _planned_with_steps(rig, (0.3, 0.0))
     first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
     assert len(aims) == ep.WINDUP_TRIES and calls["choice"] == 1
+    steps = jump.options["engine_steps"]        # counted once, though run after the others
+    assert steps.aim + steps.choice + steps.feedback == rolled
     assert calls["feedback_after"] and set(calls["feedback_after"]) == {1}
     assert jump.windup.chosen == first and jump.options["windup_tries"] == 1
     assert np.isfinite(jump.landing_error)
@@ -254,16 +272,32 @@ def _far_first_aim(monkeypatch, calls, later_come_down=True):
     monkeypatch.setattr(ep, "_landing_choice", counted)
 
 
+def test_the_plan_counts_its_engine_steps(rig):
+    # every batched run of the plan is counted once, in the part it was for, and each
+    # official run is the whole jump's steps
+    jump, rolled = _planned_with_steps(rig, (0.3, 0.0))
+    steps = jump.options["engine_steps"]
+    assert steps.aim + steps.choice + steps.feedback == rolled
+    assert min(steps.aim, steps.choice, steps.feedback) > 0, steps
+    assert jump.options["windup_tries"] == 1, "the count below is for one crouch"
+    n_run = jump.options["simulation"].step_grf.shape[0]
+    assert steps.official == jump.landed.tries * n_run, (steps, jump.landed.tries, n_run)
+    assert steps.total == rolled + steps.official
+
+
 def test_a_crouch_that_comes_down_too_far_gives_way_before_its_landing(rig, monkeypatch):
     # its landings cannot move where the feet came down, so they cannot end the tries: the
     # next crouch is aimed before any landing of the first is simulated, and it is the jump
+    # (and the given-up crouch's aim is among the plan's engine steps)
     calls: list = []
     _far_first_aim(monkeypatch, calls)
-    jump = jl.plan_jump(rig, (0.3, 0.0), method="physics")
+    jump, rolled = _planned_with_steps(rig, (0.3, 0.0))
     first = jump.windup.best[np.argmin(jump.windup.balance_error[jump.windup.best])]
     assert calls[:3] == ["aim", "aim", "choice"], calls
     assert jump.options["windup_tries"] >= 2 and jump.windup.chosen != first
     assert jump.balanced and jump.landing_error <= ep.TRY_ERROR
+    steps = jump.options["engine_steps"]
+    assert steps.aim + steps.choice + steps.feedback == rolled
 
 
 def test_a_crouch_that_came_down_too_far_is_run_when_it_could_be_the_best(rig, monkeypatch):

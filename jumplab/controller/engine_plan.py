@@ -98,7 +98,7 @@ from .plan import facing_yaw, yaw_matrix
 
 __all__ = ["plan_physics", "farthest_physics", "DEFAULT_APEX_HEIGHT", "DEFAULT_T_WINDUP",
            "VERTICAL_RADIUS", "LANDING_TOLERANCE", "CORRECTIONS", "EngineThrust", "EngineLanding",
-           "EngineFlight"]
+           "EngineFlight", "EngineSteps"]
 
 #: Windup time of the physics method when none is given, s.
 DEFAULT_T_WINDUP = 0.4
@@ -385,6 +385,44 @@ class EngineLanding:
     step: float = 0.0
     step_stance: float = 0.0
     tries: int = 1
+
+
+@dataclass(frozen=True)
+class EngineSteps:
+    """What a plan cost the engine: its engine steps (candidates times steps of the engine's
+    ``dt``), by what they were for. The steps do not depend on the machine, as the planning
+    time does, and they are what that time is spent on.
+
+    Attributes
+    ----------
+    aim : int
+        Stages 3-4 of every crouch tried: the takeoff aims' short runs, the whole flights and
+        the in-air correction.
+    choice : int
+        Stage 5's landing choices: each candidate run for :data:`CHOICE_TIME`.
+    feedback : int
+        Stage 5's feedback rounds (:func:`_landing_feedback`), of every landing run.
+    official : int
+        The official runs (one per landing run, each the whole jump from rest).
+
+    >>> a = EngineSteps(aim=40_000, official=2_000) + EngineSteps(choice=12_000)
+    >>> a.total, a.aim, a.choice
+    (54000, 40000, 12000)
+    """
+
+    aim: int = 0
+    choice: int = 0
+    feedback: int = 0
+    official: int = 0
+
+    @property
+    def total(self) -> int:
+        """All the plan's engine steps."""
+        return self.aim + self.choice + self.feedback + self.official
+
+    def __add__(self, other: EngineSteps) -> EngineSteps:
+        return EngineSteps(*(a + b for a, b in zip(dataclasses.astuple(self),
+                                                   dataclasses.astuple(other), strict=True)))
 
 
 def _validate(rig, target, t_air, apex_height, t_windup, n_samples, fps, seed, g,
@@ -1174,13 +1212,15 @@ class _Try:
     sim: object
     landing: np.ndarray
     error: float
+    steps: EngineSteps = EngineSteps()
 
 
 @dataclass(frozen=True)
 class _Aimed:
     """One crouch's thrust and flight, aimed and simulated to the touchdown: the best
     :class:`_Shot`, the aim's rounds, runs and trace, the CoM's predicted touchdown point
-    (m, facing +x), and the landing's step times (n,) and frame count."""
+    (m, facing +x), the landing's step times (n,) and frame count, and the engine steps the
+    crouch has cost so far (its aim and landing choice)."""
 
     aim: _Shot
     rounds: int
@@ -1189,6 +1229,7 @@ class _Aimed:
     predicted: np.ndarray
     times: np.ndarray
     n_frames: int
+    steps: EngineSteps = EngineSteps()
 
 
 @dataclass(frozen=True)
@@ -1198,12 +1239,14 @@ class _Deferred:
     target (``hopeless`` False: no landing can move where the feet came down), or its
     landing choice saw every open-loop landing fall (``hopeless`` True, :data:`HOPELESS`).
     ``finish()`` runs the rest and returns the :class:`_Try`; ``runs`` are the aim's engine
-    runs it has already cost, ``error`` its touchdown's landing error (m)."""
+    runs it has already cost, ``error`` its touchdown's landing error (m), ``steps`` the
+    engine steps it has cost (the ones ``finish()`` returns count these too)."""
 
     finish: Callable[[], _Try]
     runs: int
     error: float
     hopeless: bool
+    steps: EngineSteps = EngineSteps()
 
 
 def _try_cost(tr: _Try) -> float:
@@ -1231,8 +1274,10 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     u0[2] = crouch.lean + u0[0] + u0[2]
     # 4. in-air: the whole flight simulated, the aim corrected on its landing
     trace: list = []
+    start = runner.steps_run
     best, runs, rounds, air = _aim_landing(runner, model, state0, times, crouch, tw, u0,
                                            tgt, path, g, air, offset, trace)
+    aimed_steps = EngineSteps(aim=runner.steps_run - start)
     if best is None:
         return None
     aim_r = best
@@ -1247,18 +1292,20 @@ def _try_crouch(runner, model, win, table, state0, path, tgt, tgt_world, air, of
     times = np.arange(n_steps) * dt
 
     def land(defer_hopeless: bool):
+        start = runner.steps_run
         choice = _landing_choice(runner, model, state_td, k_td, times, crouch, tw, aim_r, air)
-        aimed = _Aimed(aim_r, rounds, runs, tuple(trace), predicted, times, n_frames)
+        steps = aimed_steps + EngineSteps(choice=runner.steps_run - start)
+        aimed = _Aimed(aim_r, rounds, runs, tuple(trace), predicted, times, n_frames, steps)
         finish = functools.partial(_finish_try, runner, model, win, aimed, choice, tw, tgt,
                                    tgt_world, g, fps, yaw)
         if defer_hopeless and choice[0][1].fell:     # the ranking puts the fallen ones last
-            return _Deferred(finish, runs, float(best.error), hopeless=True)
+            return _Deferred(finish, runs, float(best.error), hopeless=True, steps=steps)
         return finish()
 
     # the official run comes down where the aim's run did (the same controls to touchdown)
     if defer and best.error > TRY_ERROR:
         return _Deferred(functools.partial(land, False), runs, float(best.error),
-                         hopeless=False)
+                         hopeless=False, steps=aimed_steps)
     return land(defer and HOPELESS)
 
 
@@ -1276,9 +1323,12 @@ def _finish_try(runner, model, win, aimed, choice, tw, tgt, tgt_world, g, fps, y
     # each of the best landings with its feedback, and the jump's official run, until one
     # stands (the touchdown is the same for all: only the landing differs)
     runs_of = []
+    steps = aimed.steps
     for ref, landed in choice:
+        start = runner.steps_run
         recorded, rounds_fb, offsets = _landing_feedback(runner, model, state_td, k_td, times,
                                                          ref)
+        steps += EngineSteps(feedback=runner.steps_run - start)
         landed = dataclasses.replace(landed, feedback_rounds=rounds_fb, offsets=offsets)
         # run facing +x as the aim did, then turned: the push is violent enough that the
         # rounding of a turned run alone moves its touchdown by centimetres
@@ -1286,6 +1336,7 @@ def _finish_try(runner, model, win, aimed, choice, tw, tgt, tgt_world, g, fps, y
                                  duration=(n_frames - 1) / fps, fps=fps, control="track",
                                  reference=(times, ref), target=tgt, g=g, jump=None,
                                  options={}, controls_from=(k_td, recorded))
+        steps += EngineSteps(official=int(sim.step_grf.shape[0]))
         if yaw != 0.0:
             sim = sim.turned(yaw)
         runs_of.append((not sim.balanced or sim.fell, bool(sim.fell), len(runs_of), sim,
@@ -1320,7 +1371,7 @@ def _finish_try(runner, model, win, aimed, choice, tw, tgt, tgt_world, g, fps, y
     landed = dataclasses.replace(
         landed, balanced=bool(sim.balanced), fell=bool(sim.fell),
         peak_force=float(after_td.max() / (rig.mass * g)) if after_td.size else float("nan"))
-    return _Try(win, thrust, flight, landed, sim, landing, error)
+    return _Try(win, thrust, flight, landed, sim, landing, error, steps)
 
 
 def farthest_physics(rig, target, *, g: float = 9.81, fps: float = 60.0,
@@ -1370,7 +1421,8 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         ``method == "physics"``; ``motion`` is the engine's; ``landing`` and
         ``landing_error`` are the simulated touchdown's; ``options["simulation"]`` is the
         :class:`jumplab.physics.simulation.Simulation` (ground forces, energy ledger, peak
-        force, fall test).
+        force, fall test), ``options["engine_steps"]`` the :class:`EngineSteps` the plan
+        cost.
 
     Raises
     ------
@@ -1464,9 +1516,15 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
             if tries and d.error >= min(map(_try_cost, tries)):
                 break
             tries.append(d.finish())
+            deferred.remove(d)
     hopeless = [d for d in deferred if d.hopeless]
     if not tries and hopeless:           # no later crouch came down: the first one is run
         tries.append(hopeless[0].finish())
+        deferred.remove(hopeless[0])
+    # every crouch's engine steps: the tries' (a finished crouch counts its aim and choice)
+    # and those of the crouches left deferred
+    spent = sum((t.steps for t in tries), EngineSteps()) + sum((d.steps for d in deferred),
+                                                               EngineSteps())
     if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")
@@ -1492,6 +1550,6 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         flight=tr.flight, landed=tr.landed, max_speed=float(reach.v_max),
         stages=tuple(visited), yaw=float(yaw),
         options={"seed": int(seed), "n_samples": n, "fps": fps, "simulation": sim,
-                 "engine_runs": runs,
+                 "engine_runs": runs, "engine_steps": spent,
                  "windup_tries": tried},
     )

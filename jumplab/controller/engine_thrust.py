@@ -410,6 +410,9 @@ class EngineRunner:
         self._com = np.arange(s["com"].start, s["com"].stop)
         self._vel = np.arange(s["com_velocity"].start, s["com_velocity"].stop)
         self.nstate = mujoco.mj_stateSize(self.model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        #: Engine steps this runner has rolled out (candidates x steps), from its making on:
+        #: only :meth:`run` adds to it; a plan reads how much its parts cost by difference.
+        self.steps_run = 0
 
     def initial_state(self, pose) -> np.ndarray:
         """The state at rest in ``pose`` at t = 0 (as :func:`jumplab.simulate` starts)."""
@@ -496,6 +499,7 @@ class EngineRunner:
     def _rollout(self, s0: np.ndarray, control: np.ndarray):
         from mujoco import rollout
 
+        self.steps_run += int(control.shape[0]) * int(control.shape[1])
         # one thread pool for every batch of the process (a new pool per call costs about a
         # millisecond; the aim makes some 40 calls per jump)
         state, sens = rollout.rollout(self.model, self.datas, np.ascontiguousarray(s0),

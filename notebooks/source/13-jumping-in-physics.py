@@ -1029,11 +1029,56 @@ print(replan.result["message"])
 assert "refused" in replan.result["message"] and "farthest" in replan.result["message"], (
     "a target beyond the reach should be refused, naming the farthest point")
 replan.set(x=0.6)
+replanned = replan.result["jump"]
 print(f"replanned 0.60 m in {replan.result['plan_time']:.2f} s: "
-      f"landing error {100 * replan.result['jump'].landing_error:.1f} cm")
+      f"landing error {100 * replanned.landing_error:.1f} cm")
 assert 0.0 < replan.result["plan_time"] < 30.0, "an uncached target is planned anew"
 replan.set(x=x_show)
 assert replan.result["jump"] is jumps[x_show], "back at the start the panel shows the jump"
+
+# %% [markdown]
+# ### Where a plan's time goes
+#
+# Every physics plan counts its engine steps by what they were for
+# (`jump.options["engine_steps"]`, an `EngineSteps`): the aims of the crouches it tried
+# (stages 3 and 4), the landing choices, the landings' feedback and the official runs. A step
+# count does not depend on the machine, as seconds do. The three jumps above and the 0.60 m
+# replan:
+
+# %%
+costs = {x: jumps[x] for x in targets}
+costs[0.6] = replanned
+rows = ["| target | crouches | landings run (the kept crouch) | aim | landing choice | feedback "
+        "| official runs | all (thousand steps) |", "|---|---|---|---|---|---|---|---|"]
+for x, j in sorted(costs.items()):
+    st = j.options["engine_steps"]
+    rows.append(f"| {x:.2f} m | {j.options['windup_tries']} | {j.landed.tries} | "
+                + " | ".join(f"{v / 1e3:.0f}" for v in (st.aim, st.choice, st.feedback,
+                                                         st.official, st.total)) + " |")
+display(Markdown("\n".join(rows)))
+single = {x: j.options["engine_steps"] for x, j in costs.items()
+          if j.options["windup_tries"] == 1}
+multi = {x: j.options["engine_steps"] for x, j in costs.items()
+         if j.options["windup_tries"] > 1}
+assert single and multi, "the text needs one-crouch plans and plans with more crouches"
+assert all(st.total == st.aim + st.choice + st.feedback + st.official
+           for st in [*single.values(), *multi.values()]), "the parts must add up"
+assert min(st.total for st in multi.values()) > max(st.total for st in single.values()), (
+    "the text says every plan with more crouches cost more than every one-crouch plan")
+typical = float(np.median([st.total for st in single.values()]))
+aim_share = [st.aim / st.total for st in single.values()]
+display(Markdown(
+    f"The one-crouch plans cost {min(st.total for st in single.values()) / 1e3:.0f}-"
+    f"{max(st.total for st in single.values()) / 1e3:.0f} thousand engine steps, "
+    f"{100 * min(aim_share):.0f}-{100 * max(aim_share):.0f} % of them in the aim. "
+    + "; ".join(f"{'the' if k else 'The'} {x:.2f} m plan tried "
+                f"{costs[x].options['windup_tries']} crouches and cost {st.total / typical:.1f} "
+                "times their median" for k, (x, st) in enumerate(sorted(multi.items())))
+    + ". A crouch that does not end the tries has cost what it ran before it gave way: its aim "
+    "when its touchdown was already too far from the target, and its landing choice and its "
+    "landings' feedback when those were run and did not stand. The next crouch is then aimed "
+    "anew. That is why replans of nearby targets can take very different times. `make bench` "
+    "reports the same counts over 200 targets."))
 
 # %% [markdown] tags=["exercise"]
 # ### Exercise 13.3: Predict, then move the slider
@@ -1184,7 +1229,9 @@ assert gap3 < 0.005, "the engine's run should come down where the aim's did"
 #   came down too far from the target, gives way at once.
 #   Where the CoM comes down against the feet is the takeoff's, and the takeoff is the
 #   crouch's: a jump that still does not stand is planned again from the next crouch, up to
-#   `ep.WINDUP_TRIES`, and the try that lands best is kept.
+#   `ep.WINDUP_TRIES`, and the try that lands best is kept. Every crouch after the first is
+#   aimed anew, so a plan that tries more crouches costs more engine steps, and more time
+#   (section 7 counts them).
 # - The engine's feet touch the floor at the heel and the toe tip only. Under a landing's load
 #   the weak toe hinge bends, the foot folds at the ball, and the ball's joint goes a
 #   centimetre or more below the floor and stays below it to the end (section 5): the model

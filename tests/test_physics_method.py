@@ -285,6 +285,23 @@ def test_the_plan_counts_its_engine_steps(rig):
     assert steps.total == rolled + steps.official
 
 
+def test_the_aim_of_a_crouch_that_does_not_come_down_is_counted(rig, monkeypatch):
+    # the first crouch's aim runs and is then reported as not coming down: its steps are the
+    # plan's too
+    aim, aims = ep._aim_landing, []
+
+    def first_lost(*args, **kwargs):
+        aims.append(1)
+        out = aim(*args, **kwargs)
+        return (None, 0, 0, args[10]) if len(aims) == 1 else out
+
+    monkeypatch.setattr(ep, "_aim_landing", first_lost)
+    jump, rolled = _planned_with_steps(rig, (0.3, 0.0))
+    steps = jump.options["engine_steps"]
+    assert len(aims) >= 2 and jump.options["windup_tries"] == 1
+    assert steps.aim + steps.choice + steps.feedback == rolled
+
+
 def test_a_crouch_that_comes_down_too_far_gives_way_before_its_landing(rig, monkeypatch):
     # its landings cannot move where the feet came down, so they cannot end the tries: the
     # next crouch is aimed before any landing of the first is simulated, and it is the jump

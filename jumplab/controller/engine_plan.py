@@ -405,6 +405,8 @@ class EngineSteps:
     official : int
         The official runs (one per landing run, each the whole jump from rest).
 
+    The rig's cached calibrations (its reach and command table) are not a plan's.
+
     >>> a = EngineSteps(aim=40_000, official=2_000) + EngineSteps(choice=12_000)
     >>> a.total, a.aim, a.choice
     (54000, 40000, 12000)
@@ -1491,12 +1493,15 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         visited.append(stage)
     table = ea.command_table(rig, g=g, fps=fps, t_windup=tw)
     tries, runs, deferred = [], 0, []
+    unflown = EngineSteps()              # the aims of crouches that did not come down
     crouches = _windup_tries(model, win)
     tried = 0
     for i, w in enumerate(crouches):
+        start = runner.steps_run
         tr = _try_crouch(runner, model, w, table, state0, path, tgt, tgt_world, air, offset,
                          tw, g, fps, yaw, defer=i + 1 < len(crouches))
         if tr is None:
+            unflown += EngineSteps(aim=runner.steps_run - start)
             continue
         tried += 1
         if isinstance(tr, _Deferred):
@@ -1521,10 +1526,10 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
     if not tries and hopeless:           # no later crouch came down: the first one is run
         tries.append(hopeless[0].finish())
         deferred.remove(hopeless[0])
-    # every crouch's engine steps: the tries' (a finished crouch counts its aim and choice)
-    # and those of the crouches left deferred
-    spent = sum((t.steps for t in tries), EngineSteps()) + sum((d.steps for d in deferred),
-                                                               EngineSteps())
+    # every crouch's engine steps: the tries' (a finished crouch counts its aim and choice),
+    # those of the crouches left deferred and the aims of those that did not come down
+    spent = sum((t.steps for t in tries), unflown) + sum((d.steps for d in deferred),
+                                                         EngineSteps())
     if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")

@@ -61,8 +61,10 @@ What the model keeps of the rig (design notes, section 7):
   critically damped for the pendulum's inertia ``M ℓ²``; the limb's own inertia alone would
   leave the ankle and toes without strength. ``kp`` is capped at ``M_dd (0.5 / dt)²`` so the
   explicitly integrated stiffness stays stable on the light limb in the air (the damping is
-  integrated implicitly). ``kv`` is the continuous ``Kd``; the seed's
-  per-step gain is ``kd = kv / dt`` at the engine's time step
+  integrated implicitly). ``kv`` keeps its law's value where ``kp`` is capped, so a capped
+  joint is damped far beyond its stiffness: the toe hinges' ``kv / kp`` is about 4.7 s,
+  against 0.3 s at the ankles (a bent toe straightens slowly). ``kv`` is the continuous
+  ``Kd``; the seed's per-step gain is ``kd = kv / dt`` at the engine's time step
   (:func:`jumplab.control.kd_discrete`, :attr:`EngineModel.kd_discrete`). To track a
   reference with the seed's error derivative, pass ``ctrl = q_ref + (kv / kp) q̇_ref``
   (:meth:`EngineModel.control`): then ``force = kp e + kv ė`` exactly. Torque limits are
@@ -78,6 +80,9 @@ What the model keeps of the rig (design notes, section 7):
 >>> q = np.zeros(rig.n_dof); q[rig.dof_index("knee_l")] = 0.8
 >>> em.qpos(q, (0.0, 0.9), 0.0)[em.dof_qpos].tolist() == q.tolist()   # angles unchanged
 True
+>>> toe, ankle = rig.dof_index("toe_l"), rig.dof_index("ankle_l")
+>>> [round(float(em.kv[i] / em.kp[i]), 1) for i in (toe, ankle)]     # kv / kp, s
+[4.7, 0.3]
 """
 
 from __future__ import annotations

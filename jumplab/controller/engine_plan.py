@@ -1528,8 +1528,7 @@ def plan_physics(rig, target, *, t_air=None, apex_height=None, t_windup=None,
         deferred.remove(hopeless[0])
     # every crouch's engine steps: the tries' (a finished crouch counts its aim and choice),
     # those of the crouches left deferred and the aims of those that did not come down
-    spent = sum((t.steps for t in tries), unflown) + sum((d.steps for d in deferred),
-                                                         EngineSteps())
+    spent = sum((t.steps for t in [*tries, *deferred]), unflown)
     if not tries:
         raise JumpLabError(f"no simulated push of the engine's character lands the jump to "
                            f"{tgt.tolist()} (it did not take off and come down)")
